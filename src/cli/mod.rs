@@ -1,2 +1,83 @@
-//! Command line.
-pub fn main() -> i32 { 0 }
+//! The `dag` command line: one file per command; `main.rs` only calls [`main`].
+//!
+//! Exit codes: 0 success · 1 a node failed (or `cache verify` found corruption) · 2 bad
+//! usage or a refused graph file · 3 the store is locked (`--no-wait`) · 130 interrupted.
+mod args;
+mod cache;
+mod explain;
+mod export;
+mod gc;
+mod graph;
+mod output;
+mod run;
+mod show;
+mod status;
+
+use args::{Cli, Cmd};
+use clap::Parser;
+
+/// Exit codes.
+pub mod exit {
+    pub const OK: i32 = 0;
+    pub const FAILED: i32 = 1;
+    pub const USAGE: i32 = 2;
+    pub const LOCKED: i32 = 3;
+    pub const INTERRUPTED: i32 = 130;
+}
+
+/// Errors at the top of a command, mapped to exit codes.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error(transparent)]
+    Graph(#[from] crate::engine::GraphError),
+    #[error(transparent)]
+    Store(#[from] crate::engine::store::StoreError),
+    #[error("{0}")]
+    Usage(String),
+    #[error(transparent)]
+    Other(#[from] anyhow::Error),
+}
+
+impl CliError {
+    fn code(&self) -> i32 {
+        match self {
+            CliError::Graph(_) | CliError::Usage(_) => exit::USAGE,
+            CliError::Store(crate::engine::store::StoreError::Locked { .. }) => exit::LOCKED,
+            _ => exit::FAILED,
+        }
+    }
+}
+
+/// Parses arguments, runs the command, returns the exit code.
+pub fn main() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() {
+                exit::USAGE
+            } else {
+                exit::OK
+            };
+            let _ = e.print();
+            return code;
+        }
+    };
+    let result = match cli.cmd {
+        Cmd::Run(a) => run::run(a),
+        Cmd::Status(a) => status::status(a),
+        Cmd::Explain(a) => explain::explain(a),
+        Cmd::Graph(a) => graph::graph(a),
+        Cmd::Show(a) => show::show(a),
+        Cmd::Export(a) => export::export(a),
+        Cmd::Gc(a) => gc::gc(a),
+        Cmd::Cache(a) => cache::cache(a),
+        Cmd::Stages => graph::stages(),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("dag: error: {e}");
+            e.code()
+        }
+    }
+}

@@ -1,0 +1,156 @@
+//! Command-line arguments (clap derive).
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+#[derive(Parser)]
+#[command(
+    name = "dag",
+    version,
+    about = "Content-hashed DAG runner for parametric booster-seat crash studies"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+pub enum Cmd {
+    /// Run a graph: cache hits are reused, dirty nodes run in parallel.
+    Run(RunArgs),
+    /// What is fresh and what would run and why, without running.
+    Status(StatusArgs),
+    /// Where a node's result came from: record, why it ran, inputs, the chain to the roots.
+    Explain(ExplainArgs),
+    /// Print the graph as Graphviz dot or Mermaid.
+    Graph(GraphArgs),
+    /// Print a node's output artifact(s).
+    Show(ShowArgs),
+    /// Write a node's exchange files (keyword decks, VTK, CSV, SVG).
+    Export(ExportArgs),
+    /// Drop superseded action records and unreferenced blobs.
+    Gc(GcArgs),
+    /// Store maintenance: verify, stats.
+    Cache(CacheArgs),
+    /// List the stage kinds graph files may use.
+    Stages,
+}
+
+#[derive(Args, Clone)]
+pub struct StoreArg {
+    /// Artifact store directory.
+    #[arg(long, env = "DAG_STORE", default_value = "cache")]
+    pub store: PathBuf,
+}
+
+#[derive(Args)]
+pub struct RunArgs {
+    pub graph: PathBuf,
+    #[command(flatten)]
+    pub store: StoreArg,
+    /// Worker threads (default: the number of CPUs).
+    #[arg(short, long)]
+    pub jobs: Option<usize>,
+    /// Fail at once if another dag process holds the store, instead of waiting.
+    #[arg(long)]
+    pub no_wait: bool,
+    /// Print each executed node with its dirty reasons.
+    #[arg(short, long)]
+    pub verbose: bool,
+    /// Print the run summary as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Rerun nodes matching this glob even when fresh (repeatable).
+    #[arg(long)]
+    pub force: Vec<String>,
+    /// Skip fsync of blob files (faster; a power cut may lose the newest results).
+    #[arg(long)]
+    pub no_fsync: bool,
+    /// No progress bar.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+#[derive(Args)]
+pub struct StatusArgs {
+    pub graph: PathBuf,
+    #[command(flatten)]
+    pub store: StoreArg,
+    #[arg(long)]
+    pub json: bool,
+    /// List fresh nodes too.
+    #[arg(short, long)]
+    pub verbose: bool,
+}
+
+#[derive(Args)]
+pub struct ExplainArgs {
+    /// A node path, or a key / output digest (full hex or a unique prefix of 8+ digits).
+    pub target: String,
+    #[command(flatten)]
+    pub store: StoreArg,
+    #[arg(long)]
+    pub json: bool,
+    /// How many levels of the upstream chain to print (default: all).
+    #[arg(long)]
+    pub depth: Option<usize>,
+}
+
+#[derive(Args)]
+pub struct GraphArgs {
+    pub graph: PathBuf,
+    #[arg(long, conflicts_with = "mermaid")]
+    pub dot: bool,
+    #[arg(long)]
+    pub mermaid: bool,
+}
+
+#[derive(Args)]
+pub struct ShowArgs {
+    pub node: String,
+    #[command(flatten)]
+    pub store: StoreArg,
+    /// Only this output.
+    #[arg(long)]
+    pub output: Option<String>,
+}
+
+#[derive(Args)]
+pub struct ExportArgs {
+    pub node: String,
+    #[command(flatten)]
+    pub store: StoreArg,
+    /// Directory to write into (created).
+    #[arg(long)]
+    pub to: PathBuf,
+}
+
+#[derive(Args)]
+pub struct GcArgs {
+    #[command(flatten)]
+    pub store: StoreArg,
+    /// Only report what would be removed.
+    #[arg(long)]
+    pub dry_run: bool,
+}
+
+#[derive(Args)]
+pub struct CacheArgs {
+    #[command(subcommand)]
+    pub cmd: CacheCmd,
+    #[command(flatten)]
+    pub store: StoreArg,
+}
+
+#[derive(Subcommand)]
+pub enum CacheCmd {
+    /// Check every entry and blob against its digest; drop what is corrupt.
+    Verify {
+        #[arg(long)]
+        json: bool,
+    },
+    /// Entry and blob counts and sizes.
+    Stats {
+        #[arg(long)]
+        json: bool,
+    },
+}

@@ -1,0 +1,154 @@
+//! `dag run`: load and validate the graph, lock the store, run, write the run record.
+use super::args::RunArgs;
+use super::output::{emit, emit_json};
+use super::{CliError, exit};
+use crate::engine::dirty::{DirtyReason, render};
+use crate::engine::schedule::{Observer, Outcome, RunOptions};
+use crate::engine::{Graph, Store};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+static CANCEL: AtomicBool = AtomicBool::new(false);
+
+/// Progress bar plus `-v` lines, printed through the bar so they do not tear it.
+struct Progress {
+    bar: ProgressBar,
+    verbose: bool,
+}
+
+impl Observer for Progress {
+    fn planned(&self, total: usize) {
+        self.bar.set_length(total as u64);
+    }
+    fn cached(&self, _: &str) {
+        self.bar.inc(1);
+    }
+    fn started(&self, path: &str, why: &[DirtyReason]) {
+        if self.verbose {
+            self.bar.println(format!("run   {path}: {}", render(why)));
+        }
+        self.bar.set_message(path.to_string());
+    }
+    fn finished(&self, path: &str, outcome: &Outcome) {
+        self.bar.inc(1);
+        if let Outcome::Failed { error, log_tail } = outcome {
+            let mut msg = format!("FAIL  {path}: {error}");
+            if let Some(t) = log_tail.as_ref().filter(|t| !t.is_empty()) {
+                msg.push_str("\n      log tail:\n");
+                for l in t.lines() {
+                    msg.push_str("      | ");
+                    msg.push_str(l);
+                    msg.push('\n');
+                }
+            }
+            self.bar.println(msg.trim_end().to_string());
+        }
+    }
+}
+
+pub fn run(a: RunArgs) -> Result<i32, CliError> {
+    let registry = crate::stages::registry();
+    let graph = Graph::load(&a.graph, &registry)?;
+    let mut store = Store::open_writer(&a.store.store, a.no_wait, !a.no_fsync)?;
+    for w in &store.actions.load_warnings {
+        eprintln!("dag: warning: {w}");
+    }
+    let _ = ctrlc::set_handler(|| {
+        if CANCEL.swap(true, Ordering::SeqCst) {
+            std::process::exit(exit::INTERRUPTED);
+        }
+        eprintln!("dag: interrupted; finishing running nodes (Ctrl-C again to abort)");
+    });
+    let show_bar = !a.quiet && !a.json && std::io::stderr().is_terminal();
+    let bar = ProgressBar::with_draw_target(
+        Some(0),
+        if show_bar {
+            ProgressDrawTarget::stderr()
+        } else {
+            ProgressDrawTarget::hidden()
+        },
+    );
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} {wide_msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    let obs = Progress {
+        bar,
+        verbose: a.verbose && !a.json,
+    };
+    let mut opts = RunOptions {
+        force: a.force.clone(),
+        ..RunOptions::default()
+    };
+    if let Some(j) = a.jobs {
+        opts.jobs = j.max(1);
+    }
+    let report = crate::engine::run(&graph, &mut store, &opts, &CANCEL, &obs);
+    obs.bar.finish_and_clear();
+    let rec = &report.record;
+    if let Err(e) = store.put_run(rec) {
+        eprintln!("dag: warning: cannot write the run record: {e}");
+    }
+    if a.json {
+        emit_json(&serde_json::json!({
+            "run_id": rec.run_id,
+            "graph": rec.graph,
+            "executed": rec.executed.iter().map(|e| e.path.clone()).collect::<Vec<_>>(),
+            "executed_detail": rec.executed,
+            "cached": rec.cached,
+            "failed": rec.failed,
+            "skipped": rec.skipped,
+            "not_run": rec.not_run,
+            "interrupted": rec.interrupted,
+            "elapsed_ms": rec.elapsed_ms,
+        }));
+    } else {
+        let mut s = String::new();
+        if a.verbose && !show_bar {
+            for e in &rec.executed {
+                s.push_str(&format!("run   {}: {}\n", e.path, e.why.join("; ")));
+            }
+        }
+        if !show_bar {
+            for f in &rec.failed {
+                s.push_str(&format!("FAIL  {}: {}\n", f.path, f.error));
+                if let Some(t) = f.log_tail.as_ref().filter(|t| !t.is_empty()) {
+                    for l in t.lines() {
+                        s.push_str(&format!("      | {l}\n"));
+                    }
+                }
+            }
+        }
+        for p in rec.skipped.iter().take(20) {
+            s.push_str(&format!("skip  {p} (an upstream node failed)\n"));
+        }
+        if rec.skipped.len() > 20 {
+            s.push_str(&format!("skip  ... and {} more\n", rec.skipped.len() - 20));
+        }
+        s.push_str(&format!(
+            "{}: {} executed, {} cached, {} failed, {} skipped{} in {:.1} ms (run {})\n",
+            graph.name,
+            rec.executed.len(),
+            rec.cached,
+            rec.failed.len(),
+            rec.skipped.len(),
+            if rec.interrupted {
+                format!(", {} not run (interrupted)", rec.not_run.len())
+            } else {
+                String::new()
+            },
+            rec.elapsed_ms,
+            rec.run_id
+        ));
+        emit(&s);
+    }
+    Ok(if rec.interrupted {
+        exit::INTERRUPTED
+    } else if !rec.failed.is_empty() {
+        exit::FAILED
+    } else {
+        exit::OK
+    })
+}

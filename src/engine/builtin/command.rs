@@ -1,0 +1,238 @@
+//! The generic command stage: an external program run in a scratch directory.
+//!
+//! Params: `run` (a shell command, run with `sh -c`) or `argv` (a list), `outputs` (file
+//! names the program must create, relative to the scratch directory; each becomes an output
+//! of type `file`), optional `env` (table of strings), `version` (bump it when the tool
+//! changes: it is a param, so it is in the key) and `timeout_s`.
+//! Inputs: any names; an input bound to one artifact is materialised as the file `<name>`,
+//! one bound to several as the directory `<name>/` holding `0000`, `0001`, ….
+//! stdout and stderr go to one log kept with the record; a non-zero exit fails the node and
+//! the error shows the log's last lines.
+use crate::engine::params::{ParamValue, Params};
+use crate::engine::stage::{
+    InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
+};
+use std::process::{Command as Proc, Stdio};
+use std::sync::atomic::Ordering;
+use std::time::{Duration, Instant};
+
+/// Lines of log shown in a failure message.
+const TAIL_LINES: usize = 20;
+
+pub struct Command;
+
+fn outputs_of(params: &Params) -> Vec<String> {
+    match params.get("outputs") {
+        Some(ParamValue::List(v)) => v
+            .iter()
+            .filter_map(|x| {
+                if let ParamValue::Str(s) = x {
+                    Some(s.clone())
+                } else {
+                    None
+                }
+            })
+            .collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Last `n` lines of a log.
+pub fn tail(log: &[u8], n: usize) -> String {
+    let text = String::from_utf8_lossy(log);
+    let lines: Vec<&str> = text.lines().collect();
+    lines[lines.len().saturating_sub(n)..].join("\n")
+}
+
+impl Stage for Command {
+    fn name(&self) -> &str {
+        "command"
+    }
+    fn version(&self) -> u32 {
+        1
+    }
+    fn describe(&self) -> &str {
+        "external program in a scratch dir: inputs as files, declared outputs collected"
+    }
+    fn open_inputs(&self) -> bool {
+        true
+    }
+    fn inputs(&self, _: &Params) -> Vec<InputSpec> {
+        Vec::new()
+    }
+    fn outputs(&self, params: &Params) -> Vec<OutputSpec> {
+        outputs_of(params)
+            .iter()
+            .map(|o| OutputSpec::new(o, "file"))
+            .collect()
+    }
+    fn check(&self, params: &Params) -> Result<(), ParamError> {
+        for (k, v) in &params.0 {
+            let ok = match (k.as_str(), v) {
+                ("run", ParamValue::Str(_)) => true,
+                ("argv", ParamValue::List(l)) => {
+                    !l.is_empty() && l.iter().all(|x| matches!(x, ParamValue::Str(_)))
+                }
+                ("outputs", ParamValue::List(l)) => l.iter().all(|x| match x {
+                    ParamValue::Str(s) => {
+                        !s.is_empty() && !s.starts_with('/') && !s.split('/').any(|c| c == "..")
+                    }
+                    _ => false,
+                }),
+                ("env", ParamValue::Table(t)) => {
+                    t.values().all(|x| matches!(x, ParamValue::Str(_)))
+                }
+                ("version", ParamValue::Int(_)) => true,
+                ("timeout_s", ParamValue::Int(t)) => *t > 0,
+                ("timeout_s", ParamValue::Float(t)) => *t > 0.0,
+                ("run" | "argv" | "outputs" | "env" | "version" | "timeout_s", _) => false,
+                (other, _) => {
+                    return Err(ParamError::new(
+                        other,
+                        "unknown parameter (command takes run, argv, outputs, env, version, timeout_s)",
+                    ));
+                }
+            };
+            if !ok {
+                let want = match k.as_str() {
+                    "run" => "a string (shell command)",
+                    "argv" => "a non-empty list of strings",
+                    "outputs" => "a list of relative file names",
+                    "env" => "a table of strings",
+                    "version" => "an integer",
+                    _ => "a positive number of seconds",
+                };
+                return Err(ParamError::new(k, format!("must be {want}, got {v}")));
+            }
+        }
+        match (params.get("run"), params.get("argv")) {
+            (None, None) => Err(ParamError::new(
+                "run",
+                "a command stage needs `run` or `argv`",
+            )),
+            (Some(_), Some(_)) => Err(ParamError::new("argv", "give `run` or `argv`, not both")),
+            _ => Ok(()),
+        }
+    }
+    fn run(
+        &self,
+        ctx: &StageCtx<'_>,
+        params: &Params,
+        inputs: &Inputs,
+    ) -> Result<Outputs, StageError> {
+        let io = |what: &str, e: std::io::Error| StageError::msg(format!("{what}: {e}"));
+        let dir = tempfile::Builder::new()
+            .prefix("cmd-")
+            .tempdir_in(ctx.scratch_root)
+            .map_err(|e| io("scratch dir", e))?;
+        for (name, items) in &inputs.items {
+            if items.len() == 1 {
+                std::fs::write(dir.path().join(name), items[0].as_slice())
+                    .map_err(|e| io(name, e))?;
+            } else {
+                let d = dir.path().join(name);
+                std::fs::create_dir_all(&d).map_err(|e| io(name, e))?;
+                for (i, b) in items.iter().enumerate() {
+                    std::fs::write(d.join(format!("{i:04}")), b.as_slice())
+                        .map_err(|e| io(name, e))?;
+                }
+            }
+        }
+        let mut cmd = match (params.str("run"), params.get("argv")) {
+            (Some(run), _) => {
+                let mut c = Proc::new("sh");
+                c.arg("-c").arg(run);
+                c
+            }
+            (None, Some(ParamValue::List(argv))) => {
+                let argv: Vec<String> = argv
+                    .iter()
+                    .map(|v| {
+                        if let ParamValue::Str(s) = v {
+                            s.clone()
+                        } else {
+                            String::new()
+                        }
+                    })
+                    .collect();
+                let mut c = Proc::new(&argv[0]);
+                c.args(&argv[1..]);
+                c
+            }
+            _ => return Err(StageError::msg("no command")),
+        };
+        let log_path = dir.path().join(".dag-log");
+        let log_file = std::fs::File::create(&log_path).map_err(|e| io("log", e))?;
+        let log_err = log_file.try_clone().map_err(|e| io("log", e))?;
+        cmd.current_dir(dir.path())
+            .env("DAG_NODE", ctx.node)
+            .stdin(Stdio::null())
+            .stdout(Stdio::from(log_file))
+            .stderr(Stdio::from(log_err));
+        if let Some(ParamValue::Table(env)) = params.get("env") {
+            for (k, v) in env {
+                if let ParamValue::Str(s) = v {
+                    cmd.env(k, s);
+                }
+            }
+        }
+        let timeout = match params.get("timeout_s") {
+            Some(ParamValue::Int(t)) => Some(Duration::from_secs(*t as u64)),
+            Some(ParamValue::Float(t)) => Some(Duration::from_secs_f64(*t)),
+            _ => None,
+        };
+        let started = Instant::now();
+        let mut child = cmd.spawn().map_err(|e| io("cannot start the command", e))?;
+        let mut wait = Duration::from_micros(200);
+        let status = loop {
+            if let Some(s) = child.try_wait().map_err(|e| io("wait", e))? {
+                break s;
+            }
+            let kill_reason = if ctx.cancel.load(Ordering::Relaxed) {
+                Some("interrupted".to_string())
+            } else if timeout.is_some_and(|t| started.elapsed() > t) {
+                Some(format!("timed out after {:?}", timeout.unwrap()))
+            } else {
+                None
+            };
+            if let Some(why) = kill_reason {
+                let _ = child.kill();
+                let _ = child.wait();
+                let log = std::fs::read(&log_path).unwrap_or_default();
+                return Err(StageError {
+                    message: format!("command {why}"),
+                    log_tail: Some(tail(&log, TAIL_LINES)),
+                });
+            }
+            std::thread::sleep(wait);
+            wait = (wait * 2).min(Duration::from_millis(20));
+        };
+        let log = std::fs::read(&log_path).unwrap_or_default();
+        if !status.success() {
+            let code = status
+                .code()
+                .map(|c| c.to_string())
+                .unwrap_or_else(|| "a signal".into());
+            return Err(StageError {
+                message: format!("command exited with {code}"),
+                log_tail: Some(tail(&log, TAIL_LINES)),
+            });
+        }
+        let mut payloads = Vec::new();
+        for o in outputs_of(params) {
+            match std::fs::read(dir.path().join(&o)) {
+                Ok(b) => payloads.push(b),
+                Err(e) => {
+                    return Err(StageError {
+                        message: format!("declared output `{o}` was not produced: {e}"),
+                        log_tail: Some(tail(&log, TAIL_LINES)),
+                    });
+                }
+            }
+        }
+        Ok(Outputs {
+            payloads,
+            log: (!log.is_empty()).then_some(log),
+        })
+    }
+}

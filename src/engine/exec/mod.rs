@@ -1,0 +1,2 @@
+//! Executors: where a dirty node's stage actually runs.
+pub mod local;

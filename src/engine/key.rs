@@ -1,0 +1,107 @@
+//! Node keys: what decides whether a node's cached outputs may be reused.
+//!
+//! A key is BLAKE3 in derive-key mode with the context string [`KEY_CONTEXT`] over exactly
+//! these inputs, in this order:
+//!
+//! | # | input | encoding | why |
+//! |---|---|---|---|
+//! | 1 | [`KEY_VERSION`] | u32 LE | change it whenever this table changes |
+//! | 2 | stage name | u32 LE length + UTF-8 | two stages never share entries |
+//! | 3 | stage version | u32 LE | bumping a stage's version reruns its nodes |
+//! | 4 | params | u32 LE length + canonical postcard of the `BTreeMap` ([`Params::canonical_bytes`]) | any param edit reruns the node |
+//! | 5 | input count | u32 LE | |
+//! | 6 | per input, in declared order: input name, item count, each item's **output digest** | length-prefixed name, u32 LE, 32 bytes each | keying on the *digests* of inputs, not their keys, gives early cutoff |
+//!
+//! Not in the key, on purpose: the node path (two nodes doing the same work share one
+//! entry), the producing node of an input (only its bytes matter), timestamps, host, executor.
+//!
+//! Rule (sccache's): **change `KEY_VERSION` when you change the key inputs or their
+//! encoding.** Old entries then simply stop matching.
+use super::digest::Digest;
+use super::params::Params;
+
+/// Version of the key schema above; hashed first.
+pub const KEY_VERSION: u32 = 1;
+
+/// BLAKE3 derive-key context string; versioned with the schema.
+pub const KEY_CONTEXT: &str = "dag booster-study engine 2026-12 node key v1";
+
+/// Everything a key is computed from, borrowed.
+pub struct KeyInputs<'a> {
+    pub stage: &'a str,
+    pub stage_version: u32,
+    /// Canonical params bytes ([`Params::canonical_bytes`]), precomputed once per node.
+    pub params_bytes: &'a [u8],
+    /// (input name, digests of the artifacts bound to it), in declared order.
+    pub inputs: &'a [(&'a str, Vec<Digest>)],
+}
+
+/// Computes a node key per the table in the module docs.
+pub fn node_key(k: &KeyInputs<'_>) -> Digest {
+    let mut h = blake3::Hasher::new_derive_key(KEY_CONTEXT);
+    h.update(&KEY_VERSION.to_le_bytes());
+    put_str(&mut h, k.stage);
+    h.update(&k.stage_version.to_le_bytes());
+    h.update(&(k.params_bytes.len() as u32).to_le_bytes());
+    h.update(k.params_bytes);
+    h.update(&(k.inputs.len() as u32).to_le_bytes());
+    for (name, digests) in k.inputs {
+        put_str(&mut h, name);
+        h.update(&(digests.len() as u32).to_le_bytes());
+        for d in digests {
+            h.update(&d.0);
+        }
+    }
+    Digest(*h.finalize().as_bytes())
+}
+
+fn put_str(h: &mut blake3::Hasher, s: &str) {
+    h.update(&(s.len() as u32).to_le_bytes());
+    h.update(s.as_bytes());
+}
+
+/// Convenience for tests and callers holding owned params.
+pub fn key_of(
+    stage: &str,
+    version: u32,
+    params: &Params,
+    inputs: &[(&str, Vec<Digest>)],
+) -> Digest {
+    node_key(&KeyInputs {
+        stage,
+        stage_version: version,
+        params_bytes: &params.canonical_bytes(),
+        inputs,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::params::ParamValue;
+
+    fn p(x: i64) -> Params {
+        let mut p = Params::default();
+        p.0.insert("x".into(), ParamValue::Int(x));
+        p
+    }
+
+    #[test]
+    fn every_key_input_changes_the_key() {
+        let d1 = Digest::of(b"one");
+        let d2 = Digest::of(b"two");
+        let base = key_of("s", 1, &p(1), &[("a", vec![d1])]);
+        assert_eq!(base, key_of("s", 1, &p(1), &[("a", vec![d1])]));
+        assert_ne!(base, key_of("t", 1, &p(1), &[("a", vec![d1])]));
+        assert_ne!(base, key_of("s", 2, &p(1), &[("a", vec![d1])]));
+        assert_ne!(base, key_of("s", 1, &p(2), &[("a", vec![d1])]));
+        assert_ne!(base, key_of("s", 1, &p(1), &[("a", vec![d2])]));
+        assert_ne!(base, key_of("s", 1, &p(1), &[("b", vec![d1])]));
+        assert_ne!(base, key_of("s", 1, &p(1), &[("a", vec![d1, d1])]));
+        // Length prefixes keep boundaries: ("ab","c") differs from ("a","bc").
+        assert_ne!(
+            key_of("s", 1, &p(1), &[("ab", vec![]), ("c", vec![])]),
+            key_of("s", 1, &p(1), &[("a", vec![]), ("bc", vec![])])
+        );
+    }
+}
