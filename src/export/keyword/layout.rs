@@ -80,9 +80,7 @@ pub(super) fn resolve(name: &str) -> Option<(&'static KeywordLayout, Vec<&'stati
     let mut base = upper.as_str();
     let mut opts: Vec<&str> = Vec::new();
     loop {
-        let Some((head, opt)) = base.rsplit_once('_') else {
-            return None;
-        };
+        let (head, opt) = base.rsplit_once('_')?;
         if !["TITLE", "ID", "MPP"].contains(&opt) {
             return None;
         }
