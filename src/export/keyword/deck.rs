@@ -212,7 +212,12 @@ fn ruler(card: &CardLayout) -> String {
             f.width - 1
         };
         let name: String = f.name.chars().take(room).collect();
-        let start = f.offset + f.width - name.len();
+        // wide text fields (titles, file names): name at the left, as their text is
+        let start = if f.width >= 40 {
+            f.offset + if f.offset == 0 { 3 } else { 1 }
+        } else {
+            f.offset + f.width - name.len()
+        };
         buf[start..start + name.len()].copy_from_slice(name.as_bytes());
         end = end.max(start + name.len());
     }
@@ -222,7 +227,9 @@ fn ruler(card: &CardLayout) -> String {
     s
 }
 
-/// A real in `f`: exact in width-1 columns if possible (a visible gap), else the best fit.
+/// A real in `f`, keeping a blank column before it so the deck stays readable: always for
+/// fields of 16+ columns (13+ digits remain), for narrower ones only when the value is still
+/// exact in one column less; else the best fit of the full width.
 fn real_text(keyword: &str, f: &FieldLayout, v: f64) -> Result<String, KeywordError> {
     if !v.is_finite() {
         return Err(KeywordError::NonFinite {
@@ -232,7 +239,7 @@ fn real_text(keyword: &str, f: &FieldLayout, v: f64) -> Result<String, KeywordEr
         });
     }
     if let Some(s) = format_real(v, f.width - 1)
-        && s.parse::<f64>().ok() == Some(if v == 0.0 { 0.0 } else { v })
+        && (f.width >= 16 || s.parse::<f64>().ok() == Some(if v == 0.0 { 0.0 } else { v }))
     {
         return Ok(s);
     }
