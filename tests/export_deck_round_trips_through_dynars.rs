@@ -60,7 +60,13 @@ fn build() -> (String, Model) {
         })
         .collect();
     let shells: Vec<(u32, u32, [u32; 4])> = (0..2)
-        .map(|i| (11 + i, 2, [n(i, 0, 1), n(i + 1, 0, 1), n(i + 1, 1, 1), n(i, 1, 1)]))
+        .map(|i| {
+            (
+                11 + i,
+                2,
+                [n(i, 0, 1), n(i + 1, 0, 1), n(i + 1, 1, 1), n(i, 1, 1)],
+            )
+        })
         .collect();
     // belt nodes
     for (k, nid) in (20..24u32).enumerate() {
@@ -99,9 +105,17 @@ fn build() -> (String, Model) {
             lmin_mm: 2.0,
         },
     );
-    d.define_curve(1, "foam stress-strain", &[(0.0, 0.0), (0.5, 1.0e-4), (0.9, 5.0e-3)]);
+    d.define_curve(
+        1,
+        "foam stress-strain",
+        &[(0.0, 0.0), (0.5, 1.0e-4), (0.9, 5.0e-3)],
+    );
     d.define_curve(2, "", &[(0.0, 0.0), (0.1, 10.0)]);
-    d.define_curve(3, "retractor", &[(0.0, 0.014), (50.8, 0.014), (51.0, 100.0)]);
+    d.define_curve(
+        3,
+        "retractor",
+        &[(0.0, 0.014), (50.8, 0.014), (51.0, 100.0)],
+    );
     d.define_curve(5, "gravity", &[(0.0, 9.81e-3), (1000.0, 9.81e-3)]);
     d.set_node_list(1, &[1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
     d.constrained_nodal_rigid_body(90, 1);
@@ -215,9 +229,21 @@ fn dynars_reads_the_deck_clean_and_gets_the_mesh_back() {
         .findings
         .iter()
         .filter(|f| f.severity == Severity::Error)
-        .map(|f| format!("{}:{} {} {}", f.file.display(), f.line, f.keyword, f.message))
+        .map(|f| {
+            format!(
+                "{}:{} {} {}",
+                f.file.display(),
+                f.line,
+                f.keyword,
+                f.message
+            )
+        })
         .collect();
-    assert!(errors.is_empty(), "dynars errors:\n{}\n\n{text}", errors.join("\n"));
+    assert!(
+        errors.is_empty(),
+        "dynars errors:\n{}\n\n{text}",
+        errors.join("\n")
+    );
 
     // node coordinates: 15 of the 16 columns carry 10+ significant digits
     let nodes = deck.table("NODE").unwrap();
@@ -257,12 +283,18 @@ fn dynars_reads_the_deck_clean_and_gets_the_mesh_back() {
     check(
         "ELEMENT_SOLID",
         8,
-        m.solids.iter().map(|(e, p, c)| (*e, *p, c.to_vec())).collect(),
+        m.solids
+            .iter()
+            .map(|(e, p, c)| (*e, *p, c.to_vec()))
+            .collect(),
     );
     check(
         "ELEMENT_SHELL",
         4,
-        m.shells.iter().map(|(e, p, c)| (*e, *p, c.to_vec())).collect(),
+        m.shells
+            .iter()
+            .map(|(e, p, c)| (*e, *p, c.to_vec()))
+            .collect(),
     );
 
     // a material and a part read back by field name

@@ -19,7 +19,10 @@ fn data_lines<'t>(text: &'t str, keyword: &str) -> Vec<&'t str> {
 }
 
 fn f(line: &str, i: usize) -> f64 {
-    line[10 * i..(10 * i + 10).min(line.len())].trim().parse().unwrap()
+    line[10 * i..(10 * i + 10).min(line.len())]
+        .trim()
+        .parse()
+        .unwrap()
 }
 
 #[test]

@@ -45,7 +45,12 @@ fn generic_block_places_fields_by_name() {
     assert_eq!(lines[0], "steel");
     let l = lines[1];
     assert_eq!(
-        [col(l, 0, 10), col(l, 10, 20), col(l, 20, 30), col(l, 30, 40)],
+        [
+            col(l, 0, 10),
+            col(l, 10, 20),
+            col(l, 20, 30),
+            col(l, 30, 40)
+        ],
         ["7", "7.85e-6", "210.0", "0.3"]
     );
     // right-aligned: the last character of each number is the field's last column
@@ -73,18 +78,28 @@ fn overflow_and_bad_input_are_typed_errors() {
     let one = [("endtim", Value::Real(1.0))];
     assert!(matches!(
         d.block("CONTROL_TERMINATION", &[&one, &one]),
-        Err(KeywordError::TooManyCards { given: 2, max: 1, .. })
+        Err(KeywordError::TooManyCards {
+            given: 2,
+            max: 1,
+            ..
+        })
     ));
     assert!(matches!(
         d.block("SET_NODE_LIST", &[&[("solver", Value::from("A,B"))]]),
         Err(KeywordError::BadText { .. })
     ));
     assert!(matches!(
-        d.block("SET_NODE_LIST", &[&[("solver", Value::from("MUCH_TOO_LONG"))]]),
+        d.block(
+            "SET_NODE_LIST",
+            &[&[("solver", Value::from("MUCH_TOO_LONG"))]]
+        ),
         Err(KeywordError::FieldOverflow { width: 10, .. })
     ));
     assert!(matches!(
-        d.block("CONTROL_TERMINATION", &[&[("endtim", Value::Real(f64::NAN))]]),
+        d.block(
+            "CONTROL_TERMINATION",
+            &[&[("endtim", Value::Real(f64::NAN))]]
+        ),
         Err(KeywordError::NonFinite { .. })
     ));
     // nothing of the refused blocks was written

@@ -89,7 +89,7 @@ mod tests {
     fn rounded_values_fit_and_keep_the_digits_that_fit() {
         for &(v, w) in &[
             (std::f64::consts::PI, 10),
-            (-123.456789012345678, 16),
+            (-123.456_789_012_345_67, 16),
             (6.02214076e23, 10),
             (-1.0e-300 / 3.0, 10),
             (98765432.123, 8),
