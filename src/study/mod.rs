@@ -1,1 +1,58 @@
-//! (module under construction: see the open issues)
+//! Study stage domain: the booster parameter space (paper Table II + lap anchor, posture),
+//! the Appendix B dependency rules and the maximin sampler.
+//!
+//! Mechanism: the sampler works in a unit hypercube over *independent* coordinates
+//! (`UnitPoint`: 13 continuous in [0, 1], 7 categorical level indices; `unit.rs`). It starts
+//! from a random Latin hypercube and runs simulated annealing on Morris & Mitchell's phi_p
+//! (`phi_p.rs`, categorical mismatch = distance 1), swapping two points' values in one
+//! column so the LHS property and the level balance survive. `Realizer::realize` then maps
+//! every point to a `Design` obeying every rule (`rules.rs`): a dependent parameter's own unit
+//! coordinate is mapped into the band its independents allow (fit line +/- band, clipped to
+//! the space), and the independents' ranges are narrowed in advance so every band is
+//! non-empty. Estimated numbers (the unpublished Figs. A1-A7) live in `estimates.rs`
+//! (`RuleSettings`). Growing a study keeps the old points bit-identical and anneals only the
+//! new ones against the whole set.
+
+mod error;
+mod estimates;
+mod lhs;
+mod params;
+mod phi_p;
+mod rng;
+mod rules;
+mod sampler;
+mod unit;
+
+pub use error::StudyError;
+pub use estimates::{
+    AngledWindow, LinearFit, PositionWindow, RuleSettings, ShoulderWindow, WideWindow,
+};
+pub use lhs::{latin_hypercube, random_lhs};
+pub use params::{
+    BoosterType, Design, Interval, LapAnchor, LapGuide, ParamSpace, Posture, ShoulderGuide,
+    Stiffness, table_ii,
+};
+pub use phi_p::{Metric, distance, min_distance, phi_p};
+pub use rng::{Rng, splitmix64};
+pub use rules::{Realizer, WideRegion, realize, wide_angle_range, wide_region};
+pub use sampler::{SamplerSettings, resample, sample};
+pub use unit::{ActiveMask, ContinuousCoord, LevelCoord, UnitPoint};
+
+/// The study stage's entry point: sample `n` points (keeping `existing` as the first ones)
+/// and realise each as a `Design` numbered by its position.
+pub fn sample_designs(
+    space: &ParamSpace,
+    rules: &RuleSettings,
+    settings: &SamplerSettings,
+    n: usize,
+    existing: &[UnitPoint],
+) -> Result<(Vec<UnitPoint>, Vec<Design>), StudyError> {
+    let points = sample(space, rules, settings, n, existing)?;
+    let realizer = Realizer::new(space, rules)?;
+    let designs = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| realizer.realize(i as u32, p))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((points, designs))
+}
