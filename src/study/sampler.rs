@@ -451,6 +451,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::needless_range_loop)]
     fn row_min_tracking_agrees_with_brute_force() {
         let mut rng = Rng::new(9);
         let pts = latin_hypercube(12, 3, &[2], &mut rng);
