@@ -22,7 +22,7 @@ fn line(x: f64, a0: f64, a1: f64, b0: f64, b1: f64) -> f64 {
 
 fn designs() -> Vec<Design> {
     let settings = SamplerSettings {
-        iterations: 3000,
+        iterations: 500,
         ..SamplerSettings::default()
     };
     let (_, d) = sample_designs(

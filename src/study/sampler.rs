@@ -195,8 +195,59 @@ impl Term {
     }
 }
 
+/// Smallest positive raw distance in `row_min` (1.0 if none): the term scale.
+fn reference_scale(row_min: &[(f64, usize)]) -> f64 {
+    let r = row_min
+        .iter()
+        .map(|r| r.0)
+        .filter(|r| *r > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    if r.is_finite() { r } else { 1.0 }
+}
+
+/// Sum of all pair terms, computed from scratch (O(n^2 d)).
+fn exact_sum(cols: &Columns, term: &Term) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..cols.n {
+        for j in i + 1..cols.n {
+            sum += term.eval(cols.raw(i, j));
+        }
+    }
+    sum
+}
+
+/// The running sum of scaled pair terms. Subtracting a dominant term leaves a remainder
+/// whose rounding error is relative to the old sum, so whenever the sum falls far below its
+/// peak the scale is reset to the current minimum distance and the sum recomputed exactly.
+struct Objective {
+    term: Term,
+    sum: f64,
+    peak: f64,
+}
+
+impl Objective {
+    /// Relative accuracy kept: recompute when `sum < peak * DROP`.
+    const DROP: f64 = 1e-8;
+
+    fn exact(cols: &Columns, row_min: &[(f64, usize)], p: f64) -> Self {
+        let term = Term::new(p, cols.metric, reference_scale(row_min));
+        let sum = exact_sum(cols, &term);
+        Objective {
+            term,
+            sum,
+            peak: sum,
+        }
+    }
+
+    /// ln phi_p for a scaled sum `sum`.
+    fn log_phi(&self, sum: f64, p: f64) -> f64 {
+        (sum.ln() + self.term.q * self.term.inv_ref.ln()) / p
+    }
+}
+
 /// Simulated annealing over the movable rows `fixed..n` of `cols` (swaps within one
 /// column keep each column's multiset, hence the LHS property and level balance).
+/// Metropolis acceptance on the relative change of phi_p; the best design seen is kept.
 fn anneal(cols: &mut Columns, fixed: usize, s: &SamplerSettings, rng: &mut Rng) {
     let n = cols.n;
     let m = n - fixed;
@@ -204,7 +255,6 @@ fn anneal(cols: &mut Columns, fixed: usize, s: &SamplerSettings, rng: &mut Rng) 
     if m < 2 || dims == 0 || s.iterations == 0 {
         return;
     }
-    // Reference scale: the smallest positive raw distance of the start design.
     let mut row_min = vec![(f64::INFINITY, usize::MAX); n];
     for i in 0..n {
         for j in i + 1..n {
@@ -217,29 +267,11 @@ fn anneal(cols: &mut Columns, fixed: usize, s: &SamplerSettings, rng: &mut Rng) 
             }
         }
     }
-    let rho_ref = row_min
-        .iter()
-        .map(|r| r.0)
-        .filter(|r| *r > 0.0)
-        .fold(f64::INFINITY, f64::min);
-    let term = Term::new(
-        s.p,
-        cols.metric,
-        if rho_ref.is_finite() { rho_ref } else { 1.0 },
-    );
-    let exact_sum = |cols: &Columns| {
-        let mut sum = 0.0;
-        for i in 0..n {
-            for j in i + 1..n {
-                sum += term.eval(cols.raw(i, j));
-            }
-        }
-        sum
-    };
-    let mut sum = exact_sum(cols);
-    let mut best_sum = sum;
+    let p = s.p;
+    let mut obj = Objective::exact(cols, &row_min, p);
+    let mut log_phi = obj.log_phi(obj.sum, p);
+    let mut best_log_phi = log_phi;
     let mut best = (cols.x.clone(), cols.l.clone());
-    let inv_p = 1.0 / s.p;
     let mut temperature = s.t0;
     let mut old_a = vec![0.0; n];
     let mut old_b = vec![0.0; n];
@@ -252,7 +284,8 @@ fn anneal(cols: &mut Columns, fixed: usize, s: &SamplerSettings, rng: &mut Rng) 
             temperature *= s.cooling;
         }
         if it > 0 && it % resync == 0 {
-            sum = exact_sum(cols);
+            obj = Objective::exact(cols, &row_min, p);
+            log_phi = obj.log_phi(obj.sum, p);
         }
         let k = rng.below(dims);
         let a = if rng.next_f64() < s.critical_fraction {
@@ -283,25 +316,46 @@ fn anneal(cols: &mut Columns, fixed: usize, s: &SamplerSettings, rng: &mut Rng) 
             old_b[j] = rb;
             new_a[j] = na;
             new_b[j] = nb;
-            delta += term.eval(na) + term.eval(nb) - term.eval(ra) - term.eval(rb);
+            delta += obj.term.eval(na) + obj.term.eval(nb) - obj.term.eval(ra) - obj.term.eval(rb);
         }
-        let new_sum = (sum + delta).max(0.0);
-        let rel = (new_sum / sum).powf(inv_p) - 1.0;
+        let estimate = obj.sum + delta;
+        let precise = estimate < obj.peak * Objective::DROP;
+        // A big drop is evaluated exactly on the swapped design (and undone if rejected).
+        let (new_log_phi, new_obj) = if precise {
+            cols.swap(k, a, b);
+            let mut trial_min = row_min.clone();
+            update_row_min(cols, &mut trial_min, a, b, &old_a, &old_b, &new_a, &new_b);
+            let o = Objective::exact(cols, &trial_min, p);
+            cols.swap(k, a, b);
+            (o.log_phi(o.sum, p), Some(o))
+        } else {
+            (obj.log_phi(estimate, p), None)
+        };
+        let rel = (new_log_phi - log_phi).exp() - 1.0;
         let accept =
             rel <= 0.0 || (temperature > 0.0 && rng.next_f64() < (-rel / temperature).exp());
         if !accept {
             continue;
         }
         cols.swap(k, a, b);
-        sum = new_sum;
         update_row_min(cols, &mut row_min, a, b, &old_a, &old_b, &new_a, &new_b);
-        if sum < best_sum {
-            best_sum = sum;
+        match new_obj {
+            Some(o) => obj = o,
+            None => {
+                obj.sum = estimate;
+                obj.peak = obj.peak.max(estimate);
+            }
+        }
+        log_phi = new_log_phi;
+        if log_phi < best_log_phi {
+            best_log_phi = log_phi;
             best.0.clone_from(&cols.x);
             best.1.clone_from(&cols.l);
         }
     }
-    if exact_sum(cols) > best_sum {
+    // Return the best design seen (compared exactly, not through the running sum).
+    let final_obj = Objective::exact(cols, &row_min, p);
+    if final_obj.log_phi(final_obj.sum, p) > best_log_phi {
         cols.x = best.0;
         cols.l = best.1;
     }
@@ -448,6 +502,42 @@ mod tests {
             phi_p(&proj(&out), 50.0, Metric::Euclidean)
                 < phi_p(&proj(&start), 50.0, Metric::Euclidean)
         );
+    }
+
+    #[test]
+    fn annealing_keeps_improving_after_a_dominant_pair_is_separated() {
+        // Two nearly coincident points make one pair term ~1e150 times all others; once
+        // separated, a naive running sum is pure rounding noise and the search stalls. The
+        // first 2000 moves of both runs are identical, so the longer run can only be better;
+        // strictly better shows the rescaled sum kept working.
+        let mut rng = Rng::new(5);
+        let mut pts = latin_hypercube(40, 4, &[], &mut rng);
+        pts[1].continuous = pts[0]
+            .continuous
+            .iter()
+            .map(|x| (x + 1e-3).min(1.0))
+            .collect();
+        let mask = ActiveMask {
+            continuous: vec![true; 4],
+            levels: vec![],
+        };
+        let run = |iterations| {
+            let mut cols = Columns::from_points(&pts, &mask, Metric::Euclidean);
+            let s = SamplerSettings {
+                iterations,
+                ..SamplerSettings::default()
+            };
+            anneal(&mut cols, 0, &s, &mut Rng::new(11));
+            let out: Vec<UnitPoint> = (0..cols.n)
+                .map(|i| UnitPoint {
+                    continuous: cols.x[i * 4..][..4].to_vec(),
+                    levels: vec![],
+                })
+                .collect();
+            phi_p(&out, 50.0, Metric::Euclidean)
+        };
+        let (short, long) = (run(2000), run(4000));
+        assert!(long < short, "{long} !< {short}");
     }
 
     #[test]
