@@ -477,6 +477,23 @@ mod tests {
     }
 
     #[test]
+    fn enums_serialize_as_lowercase_strings() {
+        let json = serde_json::to_string(&(
+            BoosterType::Backless,
+            LapGuide::Flexible,
+            ShoulderGuide::Free,
+            LapAnchor::Aft,
+            Posture::Moderate,
+            Stiffness::High,
+        ))
+        .unwrap();
+        assert_eq!(
+            json,
+            r#"["backless","flexible","free","aft","moderate","high"]"#
+        );
+    }
+
+    #[test]
     fn posture_gaps() {
         assert_eq!(Posture::Moderate.psis_gap_mm(), 44.0);
         assert_eq!(Posture::Extreme.psis_gap_mm(), 69.0);

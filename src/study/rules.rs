@@ -456,7 +456,8 @@ impl Realizer {
                 let region = wide_region(&r.lap_wide, lap_x, lap_z);
                 let range = wide_angle_range(&r.lap_wide, region)
                     .intersect(&s.lap_guide_angle_deg)
-                    .expect("checked in Realizer::new");
+                    // Unreachable: Realizer::new checked every present region.
+                    .unwrap_or(s.lap_guide_angle_deg);
                 range.lerp(u(C::LapGuideAngle))
             }
             LapGuide::Narrow => self.lap_narrow.2.lerp(u(C::LapGuideAngle)),

@@ -505,6 +505,15 @@ mod tests {
     }
 
     #[test]
+    fn settings_parse_from_a_partial_toml_table() {
+        let s: SamplerSettings = toml::from_str("seed = 7\nmetric = \"cityblock\"").unwrap();
+        assert_eq!(s.seed, 7);
+        assert_eq!(s.metric, Metric::CityBlock);
+        assert_eq!(s.p, 50.0);
+        assert!(toml::from_str::<SamplerSettings>("sed = 7").is_err());
+    }
+
+    #[test]
     fn annealing_keeps_improving_after_a_dominant_pair_is_separated() {
         // Two nearly coincident points make one pair term ~1e150 times all others; once
         // separated, a naive running sum is pure rounding noise and the search stalls. The
