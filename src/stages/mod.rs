@@ -2,9 +2,16 @@
 //!
 //! [`registry`] is what the CLI resolves graph files against: the engine's built-in stages
 //! (`command`, and the synthetic `text` and `fold`) plus every domain stage.
+pub mod adapt;
+pub mod study;
+
 use crate::engine::stage::Registry;
+use std::sync::Arc;
 
 /// Every stage kind a graph file may name.
 pub fn registry() -> Registry {
-    crate::engine::builtin::registry()
+    let mut r = crate::engine::builtin::registry();
+    r.register(Arc::new(study::Sample));
+    r.register(Arc::new(study::DesignStage));
+    r
 }
