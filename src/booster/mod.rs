@@ -5,10 +5,13 @@
 
 pub mod bench;
 pub mod bench_settings;
+pub mod demo;
 pub mod error;
+pub mod estimates;
 mod geom;
 pub mod hex;
 pub mod mesh;
+pub mod profile;
 pub mod spec;
 
 pub use bench::{Bench, FoamBlock, build_bench};
@@ -16,3 +19,5 @@ pub use bench_settings::{AnchorPair, BenchSettings, FoamLaw, Retractor};
 pub use error::{BoosterError, Check, Rejection, SettingsError, SpecError};
 pub use mesh::{Mesh, MeshNode, Part, PartRole, Shell, Solid};
 pub use spec::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide, Stiffness};
+pub use estimates::BoosterSettings;
+pub use profile::{Frame, Profile, build_profile};
