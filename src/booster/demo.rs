@@ -81,7 +81,12 @@ fn demo_spec(r: &mut SplitMix64) -> BoosterSpec {
     } else {
         (0.0, 0.0, r.range(31.6, 142.8))
     };
-    let lap = [LapGuide::Wide, LapGuide::Narrow, LapGuide::Fixed, LapGuide::Flexible][r.index(4)];
+    let lap = [
+        LapGuide::Wide,
+        LapGuide::Narrow,
+        LapGuide::Fixed,
+        LapGuide::Flexible,
+    ][r.index(4)];
     let shoulder = if full {
         ShoulderGuide::Fixed
     } else if r.unit() < 0.5 {
@@ -89,10 +94,22 @@ fn demo_spec(r: &mut SplitMix64) -> BoosterSpec {
     } else {
         ShoulderGuide::Free
     };
-    let lap_angle = if lap.has_angle() { r.range(-8.7, 100.6) } else { 0.0 };
-    let (sx, sy) = if full { (r.range(-71.0, 74.2), r.range(100.7, 264.0)) } else { (0.0, 0.0) };
+    let lap_angle = if lap.has_angle() {
+        r.range(-8.7, 100.6)
+    } else {
+        0.0
+    };
+    let (sx, sy) = if full {
+        (r.range(-71.0, 74.2), r.range(100.7, 264.0))
+    } else {
+        (0.0, 0.0)
+    };
     BoosterSpec {
-        booster_type: if full { BoosterType::Full } else { BoosterType::Backless },
+        booster_type: if full {
+            BoosterType::Full
+        } else {
+            BoosterType::Backless
+        },
         seatback_depth_bight_mm: a,
         total_cushion_length_mm: total,
         cushion_angle_1_deg: c1,
@@ -102,7 +119,11 @@ fn demo_spec(r: &mut SplitMix64) -> BoosterSpec {
         cushion_length_1_mm: l1,
         cushion_length_2_mm: total - l1,
         cushion_angle_2_deg: map(c1, (55.8, 84.6), (54.7, 105.2)),
-        cushion_stiffness: if r.unit() < 0.5 { Stiffness::Low } else { Stiffness::High },
+        cushion_stiffness: if r.unit() < 0.5 {
+            Stiffness::Low
+        } else {
+            Stiffness::High
+        },
         isofix: r.unit() < 0.5,
         lap_guide_type: lap,
         lap_guide_angle_deg: lap_angle,

@@ -22,8 +22,9 @@ pub struct BoosterSettings {
     /// Booster bulk density, kg/mm^3. Paper: 2.34e-7 (test-sample bulk volume and mass).
     pub density_kg_mm3: f64,
     /// Seatback height, vertical from the booster bight to the seatback top, mm. estimate:
-    /// not a Table II parameter; above the Hybrid III 6YO seated shoulder (~0.62 x 635 mm
-    /// sitting height) and small enough that sampled masses stay inside Table II's 11.32 kg.
+    /// not a Table II parameter; above the shoulder guide (below) and the Hybrid III 6YO
+    /// seated shoulder (~0.6 x 635 mm sitting height), low enough to keep most masses inside
+    /// Table II's 11.32 kg.
     pub seatback_height_mm: f64,
     /// High stiffness booster Young's modulus, GPa. Paper: elastic 2 MPa = 0.002 GPa.
     pub high_stiffness_youngs_modulus_gpa: f64,
@@ -38,7 +39,8 @@ pub struct BoosterSettings {
     /// high-stiffness body (0.002 GPa) so covers add contact surface, not stiffness.
     pub cover_youngs_modulus_gpa: f64,
     /// Height of the shoulder guide along the seatback frame x from the bight, mm. estimate:
-    /// not a Table II parameter (only fore/aft and lateral are); near the 6YO shoulder.
+    /// not a Table II parameter (only fore/aft and lateral are); at the 6YO seated shoulder
+    /// (~0.6 x 635 mm sitting height = 381 mm).
     pub shoulder_guide_height_mm: f64,
     /// Lateral half-spacing used for a backless flexible shoulder guide when the spec stores
     /// 0, mm. estimate: "placed directly over the shoulder" (Appendix B), 6YO half shoulder.
@@ -83,13 +85,13 @@ impl Default for BoosterSettings {
             min_edge_mm: 4.0,
             min_elements_through: 3,
             density_kg_mm3: 2.34e-7,
-            seatback_height_mm: 480.0,
+            seatback_height_mm: 450.0,
             high_stiffness_youngs_modulus_gpa: 0.002,
             high_stiffness_poisson: 0.3,
             low_stiffness_foam: low_stiffness_foam_default(),
             cover_thickness_mm: 1.0,
             cover_youngs_modulus_gpa: 0.002,
-            shoulder_guide_height_mm: 400.0,
+            shoulder_guide_height_mm: 380.0,
             backless_shoulder_guide_y_mm: 130.0,
             sr2_offset_mm: 10.0,
             wide_guide_length_mm: 80.0,
@@ -151,7 +153,10 @@ impl BoosterSettings {
             ("min_edge_mm", self.min_edge_mm),
             ("density_kg_mm3", self.density_kg_mm3),
             ("seatback_height_mm", self.seatback_height_mm),
-            ("high_stiffness_youngs_modulus_gpa", self.high_stiffness_youngs_modulus_gpa),
+            (
+                "high_stiffness_youngs_modulus_gpa",
+                self.high_stiffness_youngs_modulus_gpa,
+            ),
             ("cover_thickness_mm", self.cover_thickness_mm),
             ("cover_youngs_modulus_gpa", self.cover_youngs_modulus_gpa),
             ("wide_guide_length_mm", self.wide_guide_length_mm),
@@ -159,11 +164,18 @@ impl BoosterSettings {
             ("wide_guide_extent_mm", self.wide_guide_extent_mm),
             ("isofix_spacing_mm", self.isofix_spacing_mm),
             ("flexible_lap_fabric_mm", self.flexible_lap_fabric_mm),
-            ("flexible_shoulder_leash_mm", self.flexible_shoulder_leash_mm),
+            (
+                "flexible_shoulder_leash_mm",
+                self.flexible_shoulder_leash_mm,
+            ),
         ];
         for (field, value) in pos {
             if !(value > 0.0 && value.is_finite()) {
-                return Err(SettingsError { field, value, reason: "must be a finite number > 0".into() });
+                return Err(SettingsError {
+                    field,
+                    value,
+                    reason: "must be a finite number > 0".into(),
+                });
             }
         }
         if self.min_edge_mm > self.target_edge_mm {

@@ -34,14 +34,6 @@ pub fn forward_dir_from_vertical(angle_deg: f64) -> P2 {
     let a = angle_deg.to_radians();
     [-a.sin(), a.cos()]
 }
-/// Signed area of a polygon in (x, z) (positive when counter-clockwise in x-right, z-up).
-pub fn signed_area(poly: &[P2]) -> f64 {
-    let n = poly.len();
-    (0..n)
-        .map(|i| cross(poly[i], poly[(i + 1) % n]))
-        .sum::<f64>()
-        * 0.5
-}
 /// Intersection of lines p + s*u and q + t*v; `None` when (near) parallel.
 pub fn intersect(p: P2, u: P2, q: P2, v: P2) -> Option<P2> {
     let den = cross(u, v);
@@ -54,8 +46,4 @@ pub fn intersect(p: P2, u: P2, q: P2, v: P2) -> Option<P2> {
 /// Foot of the perpendicular from `p` onto the line `a + s*u` (`u` unit).
 pub fn foot(p: P2, a: P2, u: P2) -> P2 {
     add(a, scale(u, dot(sub(p, a), u)))
-}
-/// Lift a sagittal point to 3-D at lateral coordinate `y_mm`.
-pub fn lift(p: P2, y_mm: f64) -> [f64; 3] {
-    [p[0], y_mm, p[1]]
 }

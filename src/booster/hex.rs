@@ -175,27 +175,25 @@ pub fn extrude(
 /// faces so that shells share the solid's surface nodes and face away from the solid.
 pub fn side_quads(mesh: &Mesh, block: &Block, side: Side) -> Vec<[u32; 4]> {
     let [ni, nj, nk] = block.n;
-    let mut out = Vec::new();
     let first = mesh
         .solids
         .binary_search_by_key(&block.solid_ids[0], |s| s.id)
         .unwrap_or(0);
-    for k in 0..nk {
-        for j in 0..nj {
-            for i in 0..ni {
-                let on = match side {
-                    Side::IMin => i == 0,
-                    Side::IMax => i + 1 == ni,
-                    Side::JMin => j == 0,
-                    Side::JMax => j + 1 == nj,
-                    Side::KMin => k == 0,
-                    Side::KMax => k + 1 == nk,
-                };
-                if !on {
-                    continue;
-                }
+    // Range of (i, j, k) cells touching the side.
+    let (ri, rj, rk) = match side {
+        Side::IMin => (0..1, 0..nj, 0..nk),
+        Side::IMax => (ni - 1..ni, 0..nj, 0..nk),
+        Side::JMin => (0..ni, 0..1, 0..nk),
+        Side::JMax => (0..ni, nj - 1..nj, 0..nk),
+        Side::KMin => (0..ni, 0..nj, 0..1),
+        Side::KMax => (0..ni, 0..nj, nk - 1..nk),
+    };
+    let mut out = Vec::new();
+    for k in rk {
+        for j in rj.clone() {
+            for i in ri.clone() {
                 let solid = &mesh.solids[first + i + ni * (j + nj * k)];
-                let wanted: Vec<u32> = corners_on_side(block, side, i, j, k);
+                let wanted = corners_on_side(block, side, i, j, k);
                 for f in HEX_FACES {
                     let face = f.map(|c| solid.nodes[c]);
                     if face.iter().all(|n| wanted.contains(n)) {
@@ -208,8 +206,9 @@ pub fn side_quads(mesh: &Mesh, block: &Block, side: Side) -> Vec<[u32; 4]> {
     out
 }
 
-fn corners_on_side(block: &Block, side: Side, i: usize, j: usize, k: usize) -> Vec<u32> {
-    let mut v = Vec::with_capacity(4);
+fn corners_on_side(block: &Block, side: Side, i: usize, j: usize, k: usize) -> [u32; 4] {
+    let mut v = [0u32; 4];
+    let mut n = 0;
     for dk in 0..2 {
         for dj in 0..2 {
             for di in 0..2 {
@@ -222,11 +221,59 @@ fn corners_on_side(block: &Block, side: Side, i: usize, j: usize, k: usize) -> V
                     Side::KMax => dk == 1,
                 };
                 if keep {
-                    v.push(block.node(i + di, j + dj, k + dk));
+                    v[n] = block.node(i + di, j + dj, k + dk);
+                    n += 1;
                 }
             }
         }
     }
+    v
+}
+
+/// Shortest and longest edge of the hexahedra extruded from `grid` over `nk` layers of
+/// `dy_mm` (the i and j edges are the grid's, the k edges all `dy_mm`), mm.
+pub fn grid_edge_range(grid: &Grid2, dy_mm: f64) -> (f64, f64) {
+    let (mut lo, mut hi) = (dy_mm, dy_mm);
+    for j in 0..=grid.nj {
+        for i in 0..=grid.ni {
+            let p = grid.at(i, j);
+            if i < grid.ni {
+                let l = super::geom::dist(p, grid.at(i + 1, j));
+                lo = lo.min(l);
+                hi = hi.max(l);
+            }
+            if j < grid.nj {
+                let l = super::geom::dist(p, grid.at(i, j + 1));
+                lo = lo.min(l);
+                hi = hi.max(l);
+            }
+        }
+    }
+    (lo, hi)
+}
+
+/// Node ids of the grid nodes on `side` of `block`, ascending.
+pub fn side_nodes(block: &Block, side: Side) -> Vec<u32> {
+    let [ni, nj, nk] = block.n;
+    let mut v = Vec::new();
+    for k in 0..=nk {
+        for j in 0..=nj {
+            for i in 0..=ni {
+                let on = match side {
+                    Side::IMin => i == 0,
+                    Side::IMax => i == ni,
+                    Side::JMin => j == 0,
+                    Side::JMax => j == nj,
+                    Side::KMin => k == 0,
+                    Side::KMax => k == nk,
+                };
+                if on {
+                    v.push(block.node(i, j, k));
+                }
+            }
+        }
+    }
+    v.sort_unstable();
     v
 }
 

@@ -89,6 +89,15 @@ pub struct Mesh {
 impl Mesh {
     /// Coordinates of node `id` (nodes are stored ascending; binary search).
     pub fn node_xyz(&self, id: u32) -> Option<[f64; 3]> {
+        // Fast path: ids are usually consecutive from the first node.
+        if let Some(first) = self.nodes.first() {
+            let k = id.wrapping_sub(first.id) as usize;
+            if let Some(n) = self.nodes.get(k)
+                && n.id == id
+            {
+                return Some(n.xyz_mm);
+            }
+        }
         self.nodes
             .binary_search_by_key(&id, |n| n.id)
             .ok()

@@ -5,19 +5,32 @@
 
 pub mod bench;
 pub mod bench_settings;
+pub mod body;
+pub mod build;
+pub mod checks;
 pub mod demo;
 pub mod error;
 pub mod estimates;
 mod geom;
+pub mod guides;
 pub mod hex;
+pub mod isofix;
+pub mod joint;
+pub mod materials;
 pub mod mesh;
 pub mod profile;
 pub mod spec;
 
 pub use bench::{Bench, FoamBlock, build_bench};
 pub use bench_settings::{AnchorPair, BenchSettings, FoamLaw, Retractor};
+pub use body::MeshStats;
+pub use build::{Booster, ContactSurfaces, build};
 pub use error::{BoosterError, Check, Rejection, SettingsError, SpecError};
-pub use mesh::{Mesh, MeshNode, Part, PartRole, Shell, Solid};
-pub use spec::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide, Stiffness};
 pub use estimates::BoosterSettings;
+pub use guides::{Attachment, GuideName, Guides, Slipring, WideGuidePart};
+pub use isofix::{Isofix, IsofixAttachment};
+pub use joint::Joint;
+pub use materials::{Material, MaterialLaw, MaterialSet, Section};
+pub use mesh::{Mesh, MeshNode, Part, PartRole, Shell, Solid};
 pub use profile::{Frame, Profile, build_profile};
+pub use spec::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide, Stiffness};

@@ -42,7 +42,9 @@ impl Frame {
     pub fn to_global(&self, local_mm: [f64; 3]) -> [f64; 3] {
         let mut g = self.origin_mm;
         for d in 0..3 {
-            g[d] += self.x_axis[d] * local_mm[0] + self.y_axis[d] * local_mm[1] + self.z_axis[d] * local_mm[2];
+            g[d] += self.x_axis[d] * local_mm[0]
+                + self.y_axis[d] * local_mm[1]
+                + self.z_axis[d] * local_mm[2];
         }
         g
     }
@@ -58,7 +60,12 @@ impl Frame {
             za[2] * xa[0] - za[0] * xa[2],
             za[0] * xa[1] - za[1] * xa[0],
         ];
-        Frame { origin_mm: [o[0], 0.0, o[1]], x_axis: xa, y_axis: ya, z_axis: za }
+        Frame {
+            origin_mm: [o[0], 0.0, o[1]],
+            x_axis: xa,
+            y_axis: ya,
+            z_axis: za,
+        }
     }
 }
 
@@ -155,7 +162,11 @@ pub fn build_profile(spec: &BoosterSpec, bench: &Bench, s: &BoosterSettings) -> 
         let ztop = bight[1] + s.seatback_height_mm;
         let front_top = intersect(bight, sdir, [0.0, ztop], [1.0, 0.0]).unwrap_or(p1);
         let rear_top_sb = [ztop * tb, ztop];
-        (Some(p1), Some([rear_top, bight, front_top, rear_top_sb]), sdir)
+        (
+            Some(p1),
+            Some([rear_top, bight, front_top, rear_top_sb]),
+            sdir,
+        )
     } else {
         (None, None, ub)
     };
@@ -197,7 +208,11 @@ pub fn build_profile(spec: &BoosterSpec, bench: &Bench, s: &BoosterSettings) -> 
         seatback_frame: Frame::sagittal(bight, sb_x, zb),
         placement_offset_mm: t,
         cushion_width_mm: spec.cushion_breadth_mm,
-        seatback_width_mm: if full { 2.0 * spec.shoulder_guide_y_mm } else { 0.0 },
+        seatback_width_mm: if full {
+            2.0 * spec.shoulder_guide_y_mm
+        } else {
+            0.0
+        },
     }
 }
 
@@ -222,7 +237,10 @@ mod tests {
     #[test]
     fn fig7_parameters_are_recovered_from_the_resting_profile() {
         let bench = build_bench(&BenchSettings::default()).unwrap();
-        let s = BoosterSettings { placement_gap_mm: 0.0, ..Default::default() };
+        let s = BoosterSettings {
+            placement_gap_mm: 0.0,
+            ..Default::default()
+        };
         let spec = reference_spec();
         let p = build_profile(&spec, &bench, &s);
         let tb = 20f64.to_radians().tan();
@@ -246,7 +264,10 @@ mod tests {
             let c = crate::booster::mesh::det3(f.x_axis, f.y_axis, f.z_axis);
             assert!((c - 1.0).abs() < 1e-12);
         }
-        assert!(p.seatback_frame.z_axis[0] < 0.0, "seatback z points forward");
+        assert!(
+            p.seatback_frame.z_axis[0] < 0.0,
+            "seatback z points forward"
+        );
         assert!(p.seatpan_frame.z_axis[2] > 0.0, "seatpan z points up");
     }
 
