@@ -56,6 +56,7 @@ fn record_json(store: &Store, run: Option<&RunRecord>, r: &ActionRecord) -> Valu
         "host": r.host,
         "log": r.log.map(|d| d.hex()),
         "run_id": r.run_id,
+        "flags": r.flags,
         "store_has_log": r.log.map(|d| store.blobs.path(&d).exists()),
     })
 }
@@ -223,6 +224,9 @@ pub fn explain(a: ExplainArgs) -> Result<i32, CliError> {
         rec.host,
         rec.executor
     ));
+    if !rec.flags.is_empty() {
+        s.push_str(&format!("flags    {}\n", rec.flags.join("\n         ")));
+    }
     if let Some(l) = rec.log {
         s.push_str(&format!("log      {}\n", l.hex()));
     }

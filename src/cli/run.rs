@@ -97,6 +97,7 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
             "graph": rec.graph,
             "executed": rec.executed.iter().map(|e| e.path.clone()).collect::<Vec<_>>(),
             "executed_detail": rec.executed,
+            "flagged": rec.executed.iter().filter(|e| !e.flags.is_empty()).map(|e| serde_json::json!({"path": e.path, "flags": e.flags})).collect::<Vec<_>>(),
             "cached": rec.cached,
             "failed": rec.failed,
             "skipped": rec.skipped,
@@ -120,6 +121,9 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
                     }
                 }
             }
+        }
+        for e in rec.executed.iter().filter(|e| !e.flags.is_empty()) {
+            s.push_str(&format!("flag  {}: {}\n", e.path, e.flags.join("; ")));
         }
         for p in rec.skipped.iter().take(20) {
             s.push_str(&format!("skip  {p} (an upstream node failed)\n"));

@@ -42,6 +42,8 @@ pub struct ActionRecord {
     pub log: Option<Digest>,
     pub why: Vec<DirtyReason>,
     pub run_id: String,
+    /// Irregularity flags the stage raised (see `Outputs::flags`).
+    pub flags: Vec<String>,
 }
 
 /// A node that failed in a run.
@@ -58,6 +60,8 @@ pub struct ExecutedNode {
     pub path: String,
     pub why: Vec<String>,
     pub duration_ms: f64,
+    /// Irregularity flags raised by the stage.
+    pub flags: Vec<String>,
 }
 
 /// Summary of one `dag run` (written as JSON under `runs/`).

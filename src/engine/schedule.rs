@@ -42,6 +42,7 @@ pub enum Outcome {
     Executed {
         why: Vec<DirtyReason>,
         duration_ms: f64,
+        flags: Vec<String>,
     },
     Failed {
         error: String,
@@ -317,6 +318,7 @@ pub fn run(
                     job,
                     outputs,
                     log,
+                    flags,
                     started_unix_ms,
                     duration_ms,
                 } => {
@@ -363,6 +365,7 @@ pub fn run(
                         log,
                         why: job.why.clone(),
                         run_id: run_id.clone(),
+                        flags: flags.clone(),
                     };
                     let inline: Vec<Option<&[u8]>> =
                         outputs.iter().map(|p| p.inline.as_deref()).collect();
@@ -379,6 +382,7 @@ pub fn run(
                     let oc = Outcome::Executed {
                         why: job.why,
                         duration_ms,
+                        flags,
                     };
                     obs.finished(&nd.path, &oc);
                     outcomes[i] = Some(oc);
@@ -459,10 +463,15 @@ pub fn run(
         let path = graph.nodes[i].path.clone();
         match o {
             Outcome::Cached => record.cached += 1,
-            Outcome::Executed { why, duration_ms } => record.executed.push(ExecutedNode {
+            Outcome::Executed {
+                why,
+                duration_ms,
+                flags,
+            } => record.executed.push(ExecutedNode {
                 path,
                 why: why.iter().map(|w| w.to_string()).collect(),
                 duration_ms: *duration_ms,
+                flags: flags.clone(),
             }),
             Outcome::Failed { error, log_tail } => record.failed.push(FailedNode {
                 path,

@@ -85,11 +85,25 @@ impl Inputs {
     }
 }
 
-/// Stage outputs, in the order of `Stage::outputs`, plus an optional log (stdout/stderr).
+/// Stage outputs, in the order of `Stage::outputs`, plus an optional log (stdout/stderr)
+/// and irregularity flags (a rejected design, an unsettled occupant…): results, cached like
+/// any output, reported by `run` and `explain`.
 #[derive(Default)]
 pub struct Outputs {
     pub payloads: Vec<Vec<u8>>,
     pub log: Option<Vec<u8>>,
+    pub flags: Vec<String>,
+}
+
+impl Outputs {
+    /// Outputs without log or flags.
+    pub fn new(payloads: Vec<Vec<u8>>) -> Outputs {
+        Outputs {
+            payloads,
+            log: None,
+            flags: Vec::new(),
+        }
+    }
 }
 
 /// What a running stage may see besides its inputs.

@@ -133,6 +133,7 @@ impl Stage for Sample {
         Ok(Outputs {
             payloads,
             log: None,
+            flags: Vec::new(),
         })
     }
     fn show(&self, name: &str, payload: &[u8]) -> serde_json::Value {
@@ -270,6 +271,7 @@ impl Stage for DesignStage {
         Ok(Outputs {
             payloads: vec![output(&d)],
             log: None,
+            flags: Vec::new(),
         })
     }
     fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {

@@ -233,6 +233,7 @@ impl Stage for Command {
         Ok(Outputs {
             payloads,
             log: (!log.is_empty()).then_some(log),
+            flags: Vec::new(),
         })
     }
 }

@@ -96,6 +96,7 @@ impl Stage for Text {
         Ok(Outputs {
             payloads: vec![params.str("text").unwrap_or("").as_bytes().to_vec()],
             log: None,
+            flags: Vec::new(),
         })
     }
 }
@@ -161,6 +162,7 @@ impl Stage for Fold {
         Ok(Outputs {
             payloads: vec![out],
             log: None,
+            flags: Vec::new(),
         })
     }
 }

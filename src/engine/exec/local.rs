@@ -44,6 +44,7 @@ pub enum JobResult {
         job: Job,
         outputs: Vec<Produced>,
         log: Option<Digest>,
+        flags: Vec<String>,
         started_unix_ms: u64,
         duration_ms: f64,
     },
@@ -173,6 +174,7 @@ pub fn execute(
         job,
         outputs: produced,
         log,
+        flags: out.flags,
         started_unix_ms,
         duration_ms,
     }
