@@ -1,1 +1,27 @@
-//! (module under construction: see the open issues)
+//! Reduced-order Hybrid III 6-year-old occupant: rigid segments with ellipsoid/capsule
+//! contact shapes, joints and landmarks (`model`), the 30-seed pre-settling catalog
+//! (`seeds`), and the Appendix D positioning against a plain seat description (`position`).
+//!
+//! Knows nothing about caching: every output is plain serde data, deterministic.
+//! Frames: global Appendix C (X aft, Y right, Z up; origin at the bench bight centreline);
+//! the occupant faces -X. All numbers live in `anthropometry.rs`.
+
+pub mod anthropometry;
+pub mod error;
+pub(crate) mod gjk;
+pub mod joints;
+pub mod landmarks;
+pub(crate) mod math;
+pub mod model;
+pub mod segments;
+pub mod shape;
+
+pub use anthropometry::{
+    Anthropometry, JointParams, JointTable, OccupantSettings, PositionSettings, SeedSettings,
+};
+pub use error::{OccupantError, PositionError};
+pub use joints::{Joint, JointId, JointKind};
+pub use landmarks::{Landmark, LandmarkId, LandmarkPoint};
+pub use model::{OccupantModel, OccupantState};
+pub use segments::{Pose, Segment, SegmentId};
+pub use shape::{ContactShape, ShapeKind};
