@@ -9,12 +9,18 @@
 pub mod anthropometry;
 pub mod error;
 pub(crate) mod gjk;
+pub mod interference;
 pub mod joints;
 pub mod landmarks;
 pub(crate) mod math;
+pub(crate) mod p3;
 pub mod model;
+pub mod position;
+pub mod seat_samples;
+pub mod seeds;
 pub mod segments;
 pub mod shape;
+pub mod surfaces;
 
 pub use anthropometry::{
     Anthropometry, JointParams, JointTable, OccupantSettings, PositionSettings, SeedSettings,
@@ -25,3 +31,8 @@ pub use landmarks::{Landmark, LandmarkId, LandmarkPoint};
 pub use model::{OccupantModel, OccupantState};
 pub use segments::{Pose, Segment, SegmentId};
 pub use shape::{ContactShape, ShapeKind};
+pub use position::{
+    ContactGap, Placement, RigidTransform, SagittalFrame, SeatGeometry, Step, position,
+};
+pub use seeds::{Seed, catalog, seed};
+pub use surfaces::{Surface, SurfaceId};

@@ -1,7 +1,5 @@
 //! Mass properties and support mapping of a solid ellipsoid (closed form).
 
-use crate::occupant::math::{Q, V3};
-
 /// Volume (mm^3) of an ellipsoid with semi-axes `a, b, c` (mm): 4/3 pi a b c.
 pub fn volume_mm3(semi_axes_mm: [f64; 3]) -> f64 {
     let [a, b, c] = semi_axes_mm;
@@ -20,19 +18,6 @@ pub fn principal_inertia_kg_mm2(semi_axes_mm: [f64; 3], mass_kg: f64) -> [f64; 3
     ]
 }
 
-/// Support point (farthest point along `dir`) of the ellipsoid centred at `centre` with
-/// orientation `rot` (semi-axes along the rotated local x, y, z).
-pub(crate) fn support(centre: &V3, rot: &Q, semi: &V3, dir: &V3) -> V3 {
-    let dl = rot.inverse_transform_vector(dir);
-    let sd = semi.component_mul(&dl);
-    let n = sd.norm();
-    if n < 1e-300 {
-        return *centre;
-    }
-    let pl = semi.component_mul(&sd) / n;
-    centre + rot.transform_vector(&pl)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -42,16 +27,5 @@ mod tests {
         let i = principal_inertia_kg_mm2([10.0, 10.0, 10.0], 2.0);
         assert!((i[0] - 0.4 * 2.0 * 100.0).abs() < 1e-12);
         assert!((volume_mm3([1.0, 1.0, 1.0]) - 4.0 / 3.0 * std::f64::consts::PI).abs() < 1e-12);
-    }
-
-    #[test]
-    fn support_of_axis_aligned_ellipsoid_hits_semi_axis() {
-        let s = support(
-            &V3::zeros(),
-            &Q::identity(),
-            &V3::new(3.0, 2.0, 1.0),
-            &V3::x(),
-        );
-        assert!((s - V3::new(3.0, 0.0, 0.0)).norm() < 1e-12);
     }
 }

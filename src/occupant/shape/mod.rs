@@ -7,6 +7,7 @@ pub mod ellipsoid;
 use serde::{Deserialize, Serialize};
 
 use crate::occupant::math::{Q, V3, quat, v3};
+use crate::occupant::p3::{P3, add, dot, neg, norm2, scale};
 
 /// Kind and size of a contact shape (plain data).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -59,43 +60,73 @@ impl ContactShape {
         let c = seg_pos + seg_rot.transform_vector(&v3(self.centre_mm));
         let r = seg_rot * quat(self.orientation_wxyz);
         match self.kind {
-            ShapeKind::Ellipsoid { semi_axes_mm } => WorldShape::Ellipsoid {
-                centre: c,
-                rot: r,
-                semi: v3(semi_axes_mm),
-            },
+            ShapeKind::Ellipsoid { semi_axes_mm } => WorldShape::ellipsoid(c, r, v3(semi_axes_mm)),
             ShapeKind::Capsule {
                 half_length_mm,
                 radius_mm,
             } => {
                 let axis = r.transform_vector(&V3::z()) * half_length_mm;
-                WorldShape::Capsule {
-                    p0: c - axis,
-                    p1: c + axis,
-                    radius: radius_mm,
-                }
+                WorldShape::capsule(c - axis, c + axis, radius_mm)
             }
         }
     }
 }
 
-/// A convex shape in world coordinates, ready for distance queries.
+/// A convex shape in world coordinates, ready for distance queries (plain arrays: the
+/// support mapping is the hot loop of positioning).
 #[derive(Debug, Clone)]
 pub(crate) enum WorldShape {
-    Ellipsoid { centre: V3, rot: Q, semi: V3 },
-    Capsule { p0: V3, p1: V3, radius: f64 },
-    Hull { verts: Vec<V3> },
+    /// Centre, world directions of the local axes, semi-axes.
+    Ellipsoid { centre: P3, axes: [P3; 3], semi: P3 },
+    /// Core segment and radius.
+    Capsule { p0: P3, p1: P3, radius: f64 },
+    /// Convex hull of points.
+    Hull { verts: Vec<P3> },
 }
 
 impl WorldShape {
+    /// Ellipsoid from nalgebra centre, rotation and semi-axes.
+    pub(crate) fn ellipsoid(centre: V3, rot: Q, semi: V3) -> Self {
+        let m = rot.to_rotation_matrix();
+        let col = |k: usize| [m[(0, k)], m[(1, k)], m[(2, k)]];
+        WorldShape::Ellipsoid {
+            centre: [centre.x, centre.y, centre.z],
+            axes: [col(0), col(1), col(2)],
+            semi: [semi.x, semi.y, semi.z],
+        }
+    }
+
+    /// Capsule from its core segment ends and radius.
+    pub(crate) fn capsule(p0: V3, p1: V3, radius: f64) -> Self {
+        WorldShape::Capsule {
+            p0: [p0.x, p0.y, p0.z],
+            p1: [p1.x, p1.y, p1.z],
+            radius,
+        }
+    }
+
     /// Support point of the shape's core (capsule: its segment) along `dir`.
-    pub(crate) fn core_support(&self, dir: &V3) -> V3 {
+    #[inline]
+    pub(crate) fn core_support(&self, dir: P3) -> P3 {
         match self {
-            WorldShape::Ellipsoid { centre, rot, semi } => {
-                ellipsoid::support(centre, rot, semi, dir)
+            WorldShape::Ellipsoid { centre, axes, semi } => {
+                let sd = [
+                    semi[0] * dot(axes[0], dir),
+                    semi[1] * dot(axes[1], dir),
+                    semi[2] * dot(axes[2], dir),
+                ];
+                let n = norm2(sd).sqrt();
+                if n < 1e-300 {
+                    return *centre;
+                }
+                let mut p = *centre;
+                for k in 0..3 {
+                    p = add(p, scale(axes[k], semi[k] * sd[k] / n));
+                }
+                p
             }
             WorldShape::Capsule { p0, p1, .. } => {
-                if p0.dot(dir) >= p1.dot(dir) {
+                if dot(*p0, dir) >= dot(*p1, dir) {
                     *p0
                 } else {
                     *p1
@@ -103,9 +134,9 @@ impl WorldShape {
             }
             WorldShape::Hull { verts } => {
                 let mut best = verts[0];
-                let mut bd = best.dot(dir);
+                let mut bd = dot(best, dir);
                 for v in &verts[1..] {
-                    let d = v.dot(dir);
+                    let d = dot(*v, dir);
                     if d > bd {
                         bd = d;
                         best = *v;
@@ -125,14 +156,14 @@ impl WorldShape {
     }
 
     /// Axis-aligned bounding box `(min, max)`.
-    pub(crate) fn aabb(&self) -> (V3, V3) {
-        let mut lo = V3::zeros();
-        let mut hi = V3::zeros();
+    pub(crate) fn aabb(&self) -> (P3, P3) {
+        let mut lo = [0.0; 3];
+        let mut hi = [0.0; 3];
         for k in 0..3 {
-            let mut e = V3::zeros();
+            let mut e = [0.0; 3];
             e[k] = 1.0;
-            hi[k] = self.core_support(&e)[k] + self.radius();
-            lo[k] = self.core_support(&-e)[k] - self.radius();
+            hi[k] = self.core_support(e)[k] + self.radius();
+            lo[k] = self.core_support(neg(e))[k] - self.radius();
         }
         (lo, hi)
     }
@@ -144,13 +175,9 @@ mod tests {
 
     #[test]
     fn capsule_aabb_includes_radius() {
-        let s = WorldShape::Capsule {
-            p0: V3::new(0.0, 0.0, -5.0),
-            p1: V3::new(0.0, 0.0, 5.0),
-            radius: 2.0,
-        };
+        let s = WorldShape::capsule(V3::new(0.0, 0.0, -5.0), V3::new(0.0, 0.0, 5.0), 2.0);
         let (lo, hi) = s.aabb();
-        assert!((lo - V3::new(-2.0, -2.0, -7.0)).norm() < 1e-12);
-        assert!((hi - V3::new(2.0, 2.0, 7.0)).norm() < 1e-12);
+        assert_eq!(lo, [-2.0, -2.0, -7.0]);
+        assert_eq!(hi, [2.0, 2.0, 7.0]);
     }
 }
