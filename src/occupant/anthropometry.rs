@@ -118,8 +118,8 @@ pub struct Anthropometry {
     pub olecranon_behind_elbow_mm: f64,
     /// Forearm + hand capsule radius. Estimate.
     pub forearm_radius_mm: f64,
-    /// Thigh pitch above the forward horizontal. Estimate: the bench seat pan angle, about
-    /// 15 deg (facts.md: FMVSS 213 updated bench).
+    /// Thigh pitch above the forward horizontal. Hybrid III seated posture: femurs
+    /// horizontal (the buttock-knee pivot length of facts.md is taken that way).
     pub thigh_pitch_deg: f64,
     /// Thigh capsule radius. Estimate.
     pub thigh_radius_mm: f64,
@@ -182,14 +182,14 @@ impl Default for Anthropometry {
             forearm_pitch_deg: 15.0,                       // estimate
             olecranon_behind_elbow_mm: 15.0,               // estimate
             forearm_radius_mm: 22.0,                       // estimate
-            thigh_pitch_deg: 15.0,  // estimate from facts.md bench pan ~15 deg
-            thigh_radius_mm: 45.0,  // estimate
-            knee_ankle_mm: 260.0,   // estimate
-            shank_forward_deg: 0.0, // estimate
-            lower_leg_radius_mm: 32.0, // estimate
-            heel_from_ankle_xz_mm: [15.0, -25.0], // estimate
-            toe_from_ankle_xz_mm: [-120.0, -30.0], // estimate
-            foot_radius_mm: 25.0,   // estimate
+            thigh_pitch_deg: 0.0,                          // H3 seated: thighs horizontal
+            thigh_radius_mm: 45.0,                         // estimate
+            knee_ankle_mm: 260.0,                          // estimate
+            shank_forward_deg: 0.0,                        // estimate
+            lower_leg_radius_mm: 32.0,                     // estimate
+            heel_from_ankle_xz_mm: [15.0, -25.0],          // estimate
+            toe_from_ankle_xz_mm: [-120.0, -30.0],         // estimate
+            foot_radius_mm: 25.0,                          // estimate
         }
     }
 }
@@ -252,9 +252,9 @@ pub struct JointTable {
     pub shoulder: JointParams,
     /// Upper arm - forearm, revolute about Y (reference flexion 95 deg; -95 is straight).
     pub elbow: JointParams,
-    /// Pelvis - thigh, spherical (reference flexion 105 deg).
+    /// Pelvis - thigh, spherical (reference flexion 90 deg).
     pub hip: JointParams,
-    /// Thigh - lower leg, revolute about Y (reference flexion 105 deg; +105 is straight).
+    /// Thigh - lower leg, revolute about Y (reference flexion 90 deg; +90 is straight).
     pub knee: JointParams,
 }
 
@@ -279,8 +279,8 @@ impl Default for JointTable {
             upper_neck: jp(10.0, 15.0, 100.0, [-20.0, -30.0, -45.0], [20.0, 30.0, 45.0]),
             shoulder: jp(5.0, 10.0, 50.0, [-90.0, -150.0, -60.0], [90.0, 60.0, 60.0]),
             elbow: jp(2.0, 5.0, 50.0, [0.0, -95.0, 0.0], [0.0, 45.0, 0.0]),
-            hip: jp(20.0, 50.0, 200.0, [-30.0, -60.0, -30.0], [30.0, 25.0, 30.0]),
-            knee: jp(10.0, 20.0, 100.0, [0.0, -40.0, 0.0], [0.0, 105.0, 0.0]),
+            hip: jp(20.0, 50.0, 200.0, [-30.0, -60.0, -30.0], [30.0, 35.0, 30.0]),
+            knee: jp(10.0, 20.0, 100.0, [0.0, -50.0, 0.0], [0.0, 90.0, 0.0]),
         }
     }
 }
@@ -308,7 +308,7 @@ pub struct SeedSettings {
 impl Default for SeedSettings {
     fn default() -> Self {
         Self {
-            recline_deg: [0.0, 8.0, 16.0, 24.0, 32.0],
+            recline_deg: [4.0, 12.0, 20.0, 28.0, 36.0],
             extension_fraction: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0],
             full_extension_knee_flexion_deg: 5.0,
             reference_h_point_mm: [-150.0, 0.0, 150.0],

@@ -13,8 +13,8 @@ pub mod interference;
 pub mod joints;
 pub mod landmarks;
 pub(crate) mod math;
-pub(crate) mod p3;
 pub mod model;
+pub(crate) mod p3;
 pub mod position;
 pub mod seat_samples;
 pub mod seeds;
@@ -29,10 +29,10 @@ pub use error::{OccupantError, PositionError};
 pub use joints::{Joint, JointId, JointKind};
 pub use landmarks::{Landmark, LandmarkId, LandmarkPoint};
 pub use model::{OccupantModel, OccupantState};
-pub use segments::{Pose, Segment, SegmentId};
-pub use shape::{ContactShape, ShapeKind};
 pub use position::{
     ContactGap, Placement, RigidTransform, SagittalFrame, SeatGeometry, Step, position,
 };
 pub use seeds::{Seed, catalog, seed};
+pub use segments::{Pose, Segment, SegmentId};
+pub use shape::{ContactShape, ShapeKind};
 pub use surfaces::{Surface, SurfaceId};

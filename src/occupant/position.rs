@@ -15,8 +15,9 @@
 //!   puts the model 2 mm above segment 1 (up or down); step 4 raises it if segment 2 is closer
 //!   than 2 mm, and does not lower it (that would break segment 1's 2 mm): so at the end the
 //!   nearer of the two segments is 2 mm away;
-//! - step 5 checks the lower legs (with feet) against the booster cushion segments and the
-//!   bench cushion with `leg_clearance_mm`;
+//! - step 5 checks every shape (the lower legs move, the thighs may reach over the bench)
+//!   against the booster cushion segments and the bench cushion with `leg_clearance_mm`
+//!   (less the gap tolerance, so the 2 mm left by steps 3-4 counts as clear);
 //! - a final check of every shape against every surface; if the seatback interferes at the
 //!   final height (seatbacks that are not straight), steps 2-5 are run again from there.
 
@@ -160,16 +161,13 @@ pub struct Placement {
 enum Filter {
     All,
     NotLowerLegs,
-    LowerLegs,
 }
 
 impl Filter {
     fn keeps(self, seg: usize) -> bool {
-        let l = SegmentId::ALL[seg].is_lower_leg();
         match self {
             Filter::All => true,
-            Filter::NotLowerLegs => !l,
-            Filter::LowerLegs => l,
+            Filter::NotLowerLegs => !SegmentId::ALL[seg].is_lower_leg(),
         }
     }
 }
@@ -225,7 +223,11 @@ impl<'a> Ctx<'a> {
                 return Ok(u);
             }
             let slope = grad[0] * self.normal.x + grad[1] * self.normal.z;
-            let slope = if slope.abs() < 0.2 { 0.2_f64.copysign(slope) } else { slope };
+            let slope = if slope.abs() < 0.2 {
+                0.2_f64.copysign(slope)
+            } else {
+                slope
+            };
             u -= err / slope;
         }
         Err(PositionError::PsisGap {
@@ -443,8 +445,10 @@ pub fn position(
     let mut surfaces = vec![
         seat.bench_cushion.prepare(SurfaceId::BenchCushion, d),
         seat.bench_back.prepare(SurfaceId::BenchBack, d),
-        seat.booster_cushion_1.prepare(SurfaceId::BoosterCushion1, d),
-        seat.booster_cushion_2.prepare(SurfaceId::BoosterCushion2, d),
+        seat.booster_cushion_1
+            .prepare(SurfaceId::BoosterCushion1, d),
+        seat.booster_cushion_2
+            .prepare(SurfaceId::BoosterCushion2, d),
     ];
     if let Some(b) = &seat.booster_seatback {
         surfaces.push(b.prepare(SurfaceId::BoosterSeatback, d));
@@ -597,7 +601,7 @@ fn run_pass<'a>(
             seed: find(r, e)?,
             ..cand
         };
-        if ctx.min_gap(&ctx.place(&c)?, Filter::LowerLegs, &leg_ids) >= lc {
+        if ctx.min_gap(&ctx.place(&c)?, Filter::All, &leg_ids) >= lc - cfg.tolerance_mm {
             picked = Some(c);
             break;
         }
@@ -616,7 +620,7 @@ fn run_pass<'a>(
             let base = cand;
             let f = |s: f64| -> Result<f64, PositionError> {
                 let p = ctx.place(&Cand { s, ..base })?;
-                Ok(ctx.min_gap(&p, Filter::LowerLegs, &leg_ids) - lc)
+                Ok(ctx.min_gap(&p, Filter::All, &leg_ids) - lc)
             };
             let f0 = f(cand.s)?;
             let found = ctx.find_level(f, cand.s, f0, true, || PositionError::NoTranslation {
@@ -659,7 +663,11 @@ fn finish(
             });
         }
     }
-    if let Some(worst) = gaps.iter().filter(|g| g.gap_mm < 0.0).min_by(|a, b| a.gap_mm.total_cmp(&b.gap_mm)) {
+    if let Some(worst) = gaps
+        .iter()
+        .filter(|g| g.gap_mm < 0.0)
+        .min_by(|a, b| a.gap_mm.total_cmp(&b.gap_mm))
+    {
         return Err(PositionError::FinalInterference {
             segment: format!("{:?}", worst.segment),
             surface: format!("{:?}", worst.surface),

@@ -3,8 +3,9 @@
 //! `SeatGeometry` values from the booster module).
 //!
 //! Independent uniform draws inside Table II ranges (the Appendix B dependencies are the
-//! booster module's business; drawing the seatback depths independently also yields the
-//! near-vertical seatbacks that exercise step 2b). Fig. 7 reading of DESIGN.md section 4.
+//! booster module's business); every 8th sample draws its seatback depths from the Table II
+//! corner that gives the most upright seatbacks (about -1 to 5 deg), which is where Table A2
+//! step 2b acts. Fig. 7 reading of DESIGN.md section 4.
 
 use serde::{Deserialize, Serialize};
 
@@ -87,12 +88,21 @@ pub fn sample_seat(index: u64) -> SeatSample {
 }
 
 fn try_sample(st: &mut u64, index: u64) -> Option<SeatSample> {
-    let full = index % 2 == 0;
+    let full = index.is_multiple_of(2);
     let posture = [19.0, 44.0, 69.0][(index / 2 % 3) as usize]; // paper: 19 mm, +25, +50
-    let d_b = uniform(st, 26.4, 197.0); // Table II #2
-    let d_300 = uniform(st, 48.2, 141.3); // Table II #7
+    let mut d_b = uniform(st, 26.4, 197.0); // Table II #2
+    let mut d_300 = uniform(st, 48.2, 141.3); // Table II #7
+    if index.is_multiple_of(8) {
+        // corner of Table II: shallow at the bight, deep at 300 mm = most upright seatback
+        d_b = uniform(st, 26.4, 45.0);
+        d_300 = uniform(st, 120.0, 141.3);
+    }
     let total = uniform(st, 207.9, 405.7); // Table II #3
-    let l1 = uniform(st, 107.1_f64.max(total - 210.0), 288.2_f64.min(total - 34.3)); // #8
+    let l1 = uniform(
+        st,
+        107.1_f64.max(total - 210.0),
+        288.2_f64.min(total - 34.3),
+    ); // #8
     let l2 = total - l1; // #9 = #3 - #8
     let a1 = uniform(st, 55.8, 84.6); // Table II #4
     let a2 = uniform(st, 54.7, 105.2); // Table II #10
@@ -110,7 +120,10 @@ fn try_sample(st: &mut u64, index: u64) -> Option<SeatSample> {
         let n = (dir[0] * dir[0] + 1.0).sqrt();
         let axis = [dir[0] / n, 1.0 / n];
         let b = [p0[0] + dir[0] * c_d, c_d];
-        let kink = [b[0] + axis[0] / axis[1] * BOOSTER_WING_HEIGHT_MM, b[1] + BOOSTER_WING_HEIGHT_MM];
+        let kink = [
+            b[0] + axis[0] / axis[1] * BOOSTER_WING_HEIGHT_MM,
+            b[1] + BOOSTER_WING_HEIGHT_MM,
+        ];
         let ang = axis[0].atan2(axis[1]) - wing.to_radians();
         let rise = BOOSTER_BACK_TOP_MM - kink[1];
         let top = [kink[0] + rise * ang.tan(), BOOSTER_BACK_TOP_MM];
@@ -135,11 +148,17 @@ fn try_sample(st: &mut u64, index: u64) -> Option<SeatSample> {
     let tp = BENCH_PAN_DEG.to_radians();
     let seat = SeatGeometry {
         bench_cushion: Surface {
-            points_xz_mm: vec![[0.0, 0.0], [-BENCH_PAN_MM * tp.cos(), BENCH_PAN_MM * tp.sin()]],
+            points_xz_mm: vec![
+                [0.0, 0.0],
+                [-BENCH_PAN_MM * tp.cos(), BENCH_PAN_MM * tp.sin()],
+            ],
             width_mm: BENCH_WIDTH_MM,
         },
         bench_back: Surface {
-            points_xz_mm: vec![[BENCH_BACK_MM * tb.sin(), BENCH_BACK_MM * tb.cos()], [0.0, 0.0]],
+            points_xz_mm: vec![
+                [BENCH_BACK_MM * tb.sin(), BENCH_BACK_MM * tb.cos()],
+                [0.0, 0.0],
+            ],
             width_mm: BENCH_WIDTH_MM,
         },
         booster_cushion_1: Surface {

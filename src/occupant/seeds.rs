@@ -109,17 +109,17 @@ pub fn seed_of(
     let state = model.state_from_joints(root, &rots);
     let rv = model.joint_rotation_vectors_rad(&state);
     for (joint, r) in model.joints.iter().zip(&rv) {
-        for axis in 0..3 {
-            if r[axis] < joint.range_min_rad[axis] - 1e-9 || r[axis] > joint.range_max_rad[axis] + 1e-9
-            {
-                return Err(OccupantError::JointLimit {
-                    recline_index,
-                    extension_index,
-                    joint: format!("{:?}", joint.id),
-                    axis,
-                    value_deg: r[axis].to_degrees(),
-                });
-            }
+        if !joint.within_range(*r, 1e-9) {
+            let axis = (0..3)
+                .find(|&k| r[k] < joint.range_min_rad[k] || r[k] > joint.range_max_rad[k])
+                .unwrap_or(0);
+            return Err(OccupantError::JointLimit {
+                recline_index,
+                extension_index,
+                joint: format!("{:?}", joint.id),
+                axis,
+                value_deg: r[axis].to_degrees(),
+            });
         }
     }
     let c = self_clearance(model, &state);
@@ -145,27 +145,10 @@ pub fn seed_of(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::occupant::interference::self_clearance;
 
     #[test]
-    fn reference_knee_flexion_is_ninety_plus_thigh_pitch() {
+    fn reference_knee_flexion_is_ninety_for_horizontal_thighs() {
         let m = OccupantModel::build(&OccupantSettings::default()).unwrap();
-        assert!((reference_knee_flexion_deg(&m) - 105.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn print_clearances() {
-        let st = OccupantSettings::default();
-        let m = OccupantModel::build(&st).unwrap();
-        let c = self_clearance(&m, &m.reference);
-        eprintln!("reference clearance {c:?}");
-        for r in 0..5 {
-            for e in 0..6 {
-                match seed_of(&m, r, e, &st) {
-                    Ok(s) => eprintln!("{r} {e} {:?}", self_clearance(&m, &s.state)),
-                    Err(err) => eprintln!("{r} {e} ERR {err}"),
-                }
-            }
-        }
+        assert!((reference_knee_flexion_deg(&m) - 90.0).abs() < 1e-9);
     }
 }

@@ -103,15 +103,19 @@ impl Surface {
     }
 }
 
-/// Signed distance (mm) of point `p` (X, Z) to a polyline (positive on the free side) and its
-/// gradient direction.
+/// Signed distance (mm) of point `p` (X, Z) to a polyline whose end segments are extended
+/// to infinite rays (positive on the free side), and its gradient direction. Used for the
+/// PSIS-to-seatback gap, so a PSIS beyond the end of a short seatback still has a gap.
 pub(crate) fn signed_distance_2d(points: &[[f64; 2]], p: [f64; 2]) -> (f64, [f64; 2]) {
     let mut best = (f64::INFINITY, 0.0, [0.0, 0.0], 0usize, 0.0f64);
+    let last = points.len() - 2;
     for (k, w) in points.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
         let d = [b[0] - a[0], b[1] - a[1]];
         let l2 = d[0] * d[0] + d[1] * d[1];
-        let t = (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / l2).clamp(0.0, 1.0);
+        let lo = if k == 0 { f64::NEG_INFINITY } else { 0.0 };
+        let hi = if k == last { f64::INFINITY } else { 1.0 };
+        let t = (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / l2).clamp(lo, hi);
         let c = [a[0] + t * d[0], a[1] + t * d[1]];
         let dist = ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2)).sqrt();
         if dist < best.0 - 1e-12 {
@@ -124,7 +128,7 @@ pub(crate) fn signed_distance_2d(points: &[[f64; 2]], p: [f64; 2]) -> (f64, [f64
     let side = if t <= 0.0 && k > 0 {
         let m = free_normal(points[k - 1], points[k]);
         [n_k[0] + m[0], n_k[1] + m[1]]
-    } else if t >= 1.0 && k + 2 < points.len() {
+    } else if t >= 1.0 && k < last {
         let m = free_normal(points[k + 1], points[k + 2]);
         [n_k[0] + m[0], n_k[1] + m[1]]
     } else {
@@ -156,6 +160,9 @@ mod tests {
         assert!((d - 7.0).abs() < 1e-12);
         let (d, _) = signed_distance_2d(&pts, [-50.0, -3.0]);
         assert!((d + 3.0).abs() < 1e-12);
+        // beyond the end: distance to the extended line
+        let (d, _) = signed_distance_2d(&pts, [-300.0, 4.0]);
+        assert!((d - 4.0).abs() < 1e-12);
     }
 
     #[test]
