@@ -291,9 +291,10 @@ impl Default for JointTable {
 #[serde(default, deny_unknown_fields)]
 pub struct SeedSettings {
     /// Whole-model recline about the H-point Y axis (deg, positive tips the head aft).
-    /// Estimate: 8 deg apart (the window of seatback angles one seed fits without touching
-    /// is about 14 deg with these shapes), 0 to 32 deg spans the booster seatbacks of
-    /// Table II (about 0 to 41 deg from vertical).
+    /// Estimate: 8 deg apart (with these shapes one seed fits seatbacks within about -12 to
+    /// +2 deg of its own recline without touching), 4 to 36 deg centred on the booster
+    /// seatback angles of Table II (about -1 to 41 deg from vertical); more upright
+    /// seatbacks are step 2b's business.
     pub recline_deg: [f64; 5],
     /// Knee extension steps as fractions of the way from the reference knee flexion to
     /// `full_extension_knee_flexion_deg`. Estimate: six even steps.

@@ -4,7 +4,16 @@
 //!
 //! Knows nothing about caching: every output is plain serde data, deterministic.
 //! Frames: global Appendix C (X aft, Y right, Z up; origin at the bench bight centreline);
-//! the occupant faces -X. All numbers live in `anthropometry.rs`.
+//! the occupant faces -X. All numbers live in `anthropometry.rs` (one table, each entry
+//! sourced to facts.md / the paper or marked as an estimate; a serde settings struct).
+//!
+//! Use:
+//! - `OccupantModel::build(&OccupantSettings)` - body list (index = `SegmentId as usize`),
+//!   joints (joint `k` has child body `k + 1`), landmarks, reference posture;
+//! - `seed(r, e, &settings)` / `catalog(&settings)` - the 30 pre-settling seeds;
+//! - `position(&model, &seeds, &SeatGeometry, &PositionSettings)` - Table A2, returns a
+//!   `Placement` or a typed `PositionError`;
+//! - `seat_samples::sample_seat(i)` - deterministic plausible seats for tests and benches.
 
 pub mod anthropometry;
 pub mod error;
