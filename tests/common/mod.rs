@@ -1,0 +1,130 @@
+//! Helpers shared by the engine's integration tests: a temp dir holding one graph file and
+//! one store, the real `dag` binary pointed at them, and the `--json` answers as sets.
+#![allow(dead_code)]
+use assert_cmd::Command;
+use serde_json::Value;
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+/// One test's world: `graph.toml` and `store/` inside a fresh temp dir.
+pub struct Env {
+    pub dir: tempfile::TempDir,
+    pub graph: PathBuf,
+    pub store: PathBuf,
+}
+
+impl Env {
+    /// A temp dir with `graph.toml` holding `src` (the store is not created yet).
+    pub fn new(src: &str) -> Env {
+        let dir = tempfile::TempDir::new().expect("temp dir");
+        let graph = dir.path().join("graph.toml");
+        let store = dir.path().join("store");
+        let env = Env { dir, graph, store };
+        env.write(src);
+        env
+    }
+
+    /// Rewrites the graph file.
+    pub fn write(&self, src: &str) {
+        std::fs::write(&self.graph, src).expect("write graph");
+    }
+
+    /// `dag ARGS` with the store selected through `DAG_STORE` (works for every subcommand).
+    pub fn dag(&self, args: &[&str]) -> Command {
+        let mut c = Command::cargo_bin("dag").expect("dag binary");
+        c.env("DAG_STORE", &self.store).current_dir(self.dir.path()).args(args);
+        c
+    }
+
+    /// A plain `std::process::Command` for the binary (to spawn, kill, or pipe by hand).
+    pub fn dag_std(&self, args: &[&str]) -> std::process::Command {
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_dag"));
+        c.env("DAG_STORE", &self.store).current_dir(self.dir.path()).args(args);
+        c
+    }
+
+    /// `dag run GRAPH --json [extra]`: (exit code, parsed JSON).
+    pub fn run_json(&self, extra: &[&str]) -> (i32, Value) {
+        let g = self.graph.to_str().unwrap().to_string();
+        let mut args = vec!["run", g.as_str(), "--json", "-q"];
+        args.extend_from_slice(extra);
+        json_of(&mut self.dag(&args))
+    }
+
+    /// `dag run --json`, asserting exit 0; returns the executed set.
+    pub fn run_ok(&self) -> BTreeSet<String> {
+        let (code, v) = self.run_json(&[]);
+        assert_eq!(code, 0, "dag run failed: {v:#}");
+        executed(&v)
+    }
+
+    /// `dag status GRAPH --json`.
+    pub fn status(&self) -> Value {
+        let g = self.graph.to_str().unwrap().to_string();
+        let (code, v) = json_of(&mut self.dag(&["status", &g, "--json"]));
+        assert_eq!(code, 0, "dag status failed");
+        v
+    }
+
+    /// `dag explain NODE --json`.
+    pub fn explain(&self, node: &str) -> Value {
+        let (code, v) = json_of(&mut self.dag(&["explain", node, "--json"]));
+        assert_eq!(code, 0, "dag explain {node} failed");
+        v
+    }
+
+    /// The store's `actions.log`.
+    pub fn actions_log(&self) -> PathBuf {
+        self.store.join("actions.log")
+    }
+}
+
+/// Runs a command; (exit code, stdout parsed as JSON). Panics with stderr if not JSON.
+pub fn json_of(c: &mut Command) -> (i32, Value) {
+    let out = c.output().expect("spawn dag");
+    let code = out.status.code().expect("exit code (not a signal)");
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "stdout is not JSON ({e}); exit {code}\nstdout: {}\nstderr: {}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        )
+    });
+    (code, v)
+}
+
+/// `executed` of a run's JSON as a set.
+pub fn executed(v: &Value) -> BTreeSet<String> {
+    strings(&v["executed"])
+}
+
+/// A JSON array of strings as a set.
+pub fn strings(v: &Value) -> BTreeSet<String> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_str().expect("string").to_string())
+        .collect()
+}
+
+/// A JSON array of objects: the `path` field of each, as a set.
+pub fn paths(v: &Value) -> BTreeSet<String> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x["path"].as_str().expect("path").to_string())
+        .collect()
+}
+
+/// A set of string literals.
+pub fn set(items: &[&str]) -> BTreeSet<String> {
+    items.iter().map(|s| s.to_string()).collect()
+}
+
+/// Flips the lowest bit of byte `at` of a file.
+pub fn flip_byte(file: &Path, at: usize) {
+    let mut b = std::fs::read(file).expect("read for flip");
+    assert!(at < b.len(), "flip at {at} beyond {} bytes", b.len());
+    b[at] ^= 0x01;
+    std::fs::write(file, b).expect("write flipped");
+}
