@@ -1,0 +1,47 @@
+//! A `dag run` killed with SIGKILL mid-study loses nothing it had finished: `status` counts
+//! the finished nodes as fresh, and the next run executes exactly the others.
+mod common;
+use common::{Env, strings};
+use std::collections::BTreeSet;
+use std::time::Duration;
+
+const N: usize = 20;
+
+const GRAPH: &str = r#"
+[[node]]
+path = "n{i:02}"
+stage = "fold"
+for = { i = { range = [0, 20] } }
+params = { index = "{i}", sleep_ms = 150 }
+"#;
+
+#[test]
+fn killed_run_reexecutes_only_unfinished_nodes() {
+    let env = Env::new(GRAPH);
+    let g = env.graph.to_str().unwrap().to_string();
+    let mut child = env
+        .dag_std(&["run", &g, "-j", "1", "-q"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1000));
+    child.kill().unwrap(); // SIGKILL
+    let status = child.wait().unwrap();
+    assert!(!status.success(), "the run finished before it was killed");
+
+    let st = env.status();
+    let k = st["fresh"].as_u64().unwrap() as usize;
+    assert!(0 < k && k < N, "fresh = {k}: kill came too early or too late");
+    let fresh = strings(&st["fresh_nodes"]);
+    assert_eq!(fresh.len(), k);
+    let dirty = common::paths(&st["dirty"]);
+    assert_eq!(dirty.len(), N - k);
+    assert!(fresh.is_disjoint(&dirty));
+
+    let (code, v) = env.run_json(&[]);
+    assert_eq!(code, 0, "{v:#}");
+    let executed: BTreeSet<String> = common::executed(&v);
+    assert_eq!(executed, dirty);
+    assert_eq!(v["cached"].as_u64().unwrap() as usize, k);
+}
