@@ -6,8 +6,8 @@ mod common;
 use common::Env;
 use dag::engine::graph::GraphErrorKind;
 use dag::engine::{
-    Graph, InputSpec, Inputs, OutputSpec, Outputs, ParamError, Params, Registry, Stage,
-    StageCtx, StageError,
+    Graph, InputSpec, Inputs, OutputSpec, Outputs, ParamError, Params, Registry, Stage, StageCtx,
+    StageError,
 };
 use std::path::Path;
 use std::sync::Arc;
@@ -22,7 +22,10 @@ fn refused(src: &str) -> String {
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(out.stdout.is_empty(), "a refused graph printed a run summary");
+    assert!(
+        out.stdout.is_empty(),
+        "a refused graph printed a run summary"
+    );
     assert!(!env.store.exists(), "a refused graph touched the store");
     // `status` refuses it the same way.
     let st = env.dag(&["status", "graph.toml"]).output().unwrap();
@@ -75,7 +78,10 @@ inputs = { in = "c3" }
 #[test]
 fn self_loop_is_a_cycle() {
     let e = refused("[[node]]\npath = \"me\"\nstage = \"fold\"\ninputs = { in = \"me\" }\n");
-    assert_eq!(e, "dag: error: graph.toml:1: cycle through 1 nodes: me -> me");
+    assert_eq!(
+        e,
+        "dag: error: graph.toml:1: cycle through 1 nodes: me -> me"
+    );
 }
 
 #[test]
@@ -96,11 +102,17 @@ fn input_bound_to_a_missing_node() {
     );
     // A glob matching nothing, and a named output that does not exist, are refused too.
     let e = refused("[[node]]\npath = \"a\"\nstage = \"fold\"\ninputs = { in = \"gh*\" }\n");
-    assert!(e.contains("graph.toml:4: node a: missing input `in`: no node matches `gh*`"), "{e}");
+    assert!(
+        e.contains("graph.toml:4: node a: missing input `in`: no node matches `gh*`"),
+        "{e}"
+    );
     let e = refused(
         "[[node]]\npath = \"t\"\nstage = \"text\"\n\n[[node]]\npath = \"a\"\nstage = \"fold\"\ninputs = { in = \"t:nope\" }\n",
     );
-    assert!(e.contains("graph.toml:8: node a: missing input `in`: t has no output `nope`"), "{e}");
+    assert!(
+        e.contains("graph.toml:8: node a: missing input `in`: t has no output `nope`"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -129,23 +141,36 @@ fn bad_param_values() {
         "dag: error: graph.toml:5: node a: param sleep_ms: must be a non-negative integer, got -1"
     );
     // A bad value from `[defaults.<stage>]` points at the defaults line.
-    let e = refused("[defaults.fold]\nsleep_ms = \"slow\"\n\n[[node]]\npath = \"a\"\nstage = \"fold\"\n");
-    assert!(e.starts_with("dag: error: graph.toml:2: node a: param sleep_ms: "), "{e}");
+    let e = refused(
+        "[defaults.fold]\nsleep_ms = \"slow\"\n\n[[node]]\npath = \"a\"\nstage = \"fold\"\n",
+    );
+    assert!(
+        e.starts_with("dag: error: graph.toml:2: node a: param sleep_ms: "),
+        "{e}"
+    );
     // An unknown param is named as well.
     let e = refused("[[node]]\npath = \"a\"\nstage = \"text\"\nparams = { txt = \"x\" }\n");
-    assert!(e.starts_with("dag: error: graph.toml:4: node a: param txt: unknown parameter"), "{e}");
+    assert!(
+        e.starts_with("dag: error: graph.toml:4: node a: param txt: unknown parameter"),
+        "{e}"
+    );
 }
 
 #[test]
 fn duplicate_path() {
-    let e = refused("[[node]]\npath = \"a\"\nstage = \"text\"\n\n[[node]]\npath = \"a\"\nstage = \"fold\"\n");
+    let e = refused(
+        "[[node]]\npath = \"a\"\nstage = \"text\"\n\n[[node]]\npath = \"a\"\nstage = \"fold\"\n",
+    );
     assert_eq!(
         e,
         "dag: error: graph.toml:5: node a: duplicate node path (first defined on line 1)"
     );
     // A template whose path does not use its variable expands to duplicates.
     let e = refused("[[node]]\npath = \"n\"\nstage = \"fold\"\nfor = { d = [1, 2] }\n");
-    assert!(e.contains("graph.toml:1: node n: duplicate node path"), "{e}");
+    assert!(
+        e.contains("graph.toml:1: node n: duplicate node path"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -161,7 +186,10 @@ fn unknown_template_variable() {
     );
     assert!(e.contains("unknown variable `z`"), "{e}");
     let e = refused("[[node]]\npath = \"n-{d}\"\nstage = \"fold\"\nfor = [\"d\"]\n");
-    assert!(e.contains("graph.toml:1: node n-{d}: `for` names `d`, which is not in [vars]"), "{e}");
+    assert!(
+        e.contains("graph.toml:1: node n-{d}: `for` names `d`, which is not in [vars]"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -169,7 +197,10 @@ fn override_matching_nothing() {
     let e = refused(
         "[[node]]\npath = \"a\"\nstage = \"fold\"\n\n[[override]]\nmatch = \"b*\"\nparams = { salt = 1 }\n",
     );
-    assert_eq!(e, "dag: error: graph.toml:5: override pattern `b*` matches no node");
+    assert_eq!(
+        e,
+        "dag: error: graph.toml:5: override pattern `b*` matches no node"
+    );
 }
 
 #[test]
@@ -179,11 +210,16 @@ fn refused_graph_leaves_an_existing_store_untouched() {
     assert_eq!(env.run_ok().len(), 1);
     let log = std::fs::read(env.actions_log()).unwrap();
     let runs = std::fs::read_dir(env.store.join("runs")).unwrap().count();
-    env.write(&format!("{good}\n[[node]]\npath = \"b\"\nstage = \"fold\"\nparams = {{ mode = \"x\" }}\n"));
+    env.write(&format!(
+        "{good}\n[[node]]\npath = \"b\"\nstage = \"fold\"\nparams = {{ mode = \"x\" }}\n"
+    ));
     let out = env.dag(&["run", "graph.toml", "-q"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(std::fs::read(env.actions_log()).unwrap(), log);
-    assert_eq!(std::fs::read_dir(env.store.join("runs")).unwrap().count(), runs);
+    assert_eq!(
+        std::fs::read_dir(env.store.join("runs")).unwrap().count(),
+        runs
+    );
 }
 
 /// A typed stage: takes one `mesh` (required), produces a `mesh`.
@@ -221,7 +257,9 @@ fn parse(src: &str) -> Result<Graph, dag::engine::GraphError> {
 
 #[test]
 fn required_input_left_unbound() {
-    let e = parse("[[node]]\npath = \"s\"\nstage = \"smooth\"\n").err().unwrap();
+    let e = parse("[[node]]\npath = \"s\"\nstage = \"smooth\"\n")
+        .err()
+        .unwrap();
     assert!(matches!(&e.kind, GraphErrorKind::MissingInput { input, .. } if input == "mesh"));
     assert_eq!(
         e.to_string(),
@@ -242,10 +280,18 @@ fn wrong_artifact_type() {
     );
     // The right type is accepted, and a one-item input bound to two is not.
     let ok = "[[node]]\npath = \"m\"\nstage = \"smooth\"\ninputs = { mesh = \"s\" }\n";
-    let base = "[[node]]\npath = \"t\"\nstage = \"text\"\n\n[[node]]\npath = \"s\"\nstage = \"fold\"\n\n";
-    assert!(parse(&format!("{base}{ok}")).is_err(), "fold's `text` output is not a mesh");
+    let base =
+        "[[node]]\npath = \"t\"\nstage = \"text\"\n\n[[node]]\npath = \"s\"\nstage = \"fold\"\n\n";
+    assert!(
+        parse(&format!("{base}{ok}")).is_err(),
+        "fold's `text` output is not a mesh"
+    );
     // (Cardinality is checked while binding, before the cycle this toy wiring also has.)
     let two = "[[node]]\npath = \"a\"\nstage = \"smooth\"\ninputs = { mesh = \"z\" }\n\n[[node]]\npath = \"b\"\nstage = \"smooth\"\ninputs = { mesh = \"a\" }\n\n[[node]]\npath = \"z\"\nstage = \"smooth\"\ninputs = { mesh = [\"a\", \"b\"] }\n";
     let e = parse(two).err().unwrap();
-    assert!(e.to_string().contains("takes exactly one artifact, bound to 2"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("takes exactly one artifact, bound to 2"),
+        "{e}"
+    );
 }

@@ -32,7 +32,12 @@ fn check(env: &Env, args: &[&str], read_one_line: bool) {
     }
     let out = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(0), "{args:?}: {:?} {stderr}", out.status);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{args:?}: {:?} {stderr}",
+        out.status
+    );
     assert!(stderr.is_empty(), "{args:?}: {stderr}");
 }
 

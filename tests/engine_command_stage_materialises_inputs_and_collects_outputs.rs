@@ -54,7 +54,10 @@ fn inputs_become_files_and_directories_and_outputs_are_collected() {
         env.run_ok(),
         set(&["t1", "t2", "single", "multi", "chained", "direct"])
     );
-    assert_eq!(show(&env, "single"), json!({ "copy.txt": "one", "kind.txt": "file\n" }));
+    assert_eq!(
+        show(&env, "single"),
+        json!({ "copy.txt": "one", "kind.txt": "file\n" })
+    );
     assert_eq!(
         show(&env, "multi"),
         json!({ "names.txt": "0000\n0001\n", "joined.txt": "twoone" })

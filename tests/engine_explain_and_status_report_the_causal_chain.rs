@@ -56,11 +56,17 @@ fn explain_and_status_report_the_causal_chain() {
     let x = env.explain("leaf");
     assert_eq!(x["status"], "executed");
     let why = x["why"][0].as_str().unwrap();
-    assert!(why.starts_with("input in changed 2 items -> 2 items (from 2 producers)"), "{why}");
+    assert!(
+        why.starts_with("input in changed 2 items -> 2 items (from 2 producers)"),
+        "{why}"
+    );
     let up = x["upstream"].as_array().unwrap();
     let mid = find(up, "mid");
     assert_eq!(mid["status"], "executed");
-    assert!(mid["why"][0].as_str().unwrap().ends_with("(from root)"), "{mid}");
+    assert!(
+        mid["why"][0].as_str().unwrap().ends_with("(from root)"),
+        "{mid}"
+    );
     let root = find(mid["upstream"].as_array().unwrap(), "root");
     assert_eq!(root["status"], "executed");
     assert_eq!(root["why"], json!(["param text changed \"a\" -> \"b\""]));
@@ -72,13 +78,19 @@ fn explain_and_status_report_the_causal_chain() {
 
     // `--depth 1` stops after the direct producers.
     let (_, d1) = common::json_of(&mut env.dag(&["explain", "leaf", "--json", "--depth", "1"]));
-    assert_eq!(find(d1["upstream"].as_array().unwrap(), "mid")["upstream"], json!([]));
+    assert_eq!(
+        find(d1["upstream"].as_array().unwrap(), "mid")["upstream"],
+        json!([])
+    );
     // The text form shows the same chain, indented.
     let out = env.dag(&["explain", "leaf"]).output().unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("\n  mid [fold] executed"), "{text}");
     assert!(text.contains("\n    root [text] executed"), "{text}");
-    assert!(text.contains("because: param text changed \"a\" -> \"b\""), "{text}");
+    assert!(
+        text.contains("because: param text changed \"a\" -> \"b\""),
+        "{text}"
+    );
 }
 
 fn find<'a>(list: &'a [Value], node: &str) -> &'a Value {

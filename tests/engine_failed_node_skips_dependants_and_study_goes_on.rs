@@ -51,7 +51,10 @@ fn failed_node_skips_dependants_and_study_goes_on() {
     assert_eq!(failed.len(), 1, "{v:#}");
     assert_eq!(failed[0]["path"], "bad");
     assert_eq!(failed[0]["error"], "bad: failed because param fail = true");
-    assert_eq!(common::strings(&v["skipped"]), set(&["child", "grandchild"]));
+    assert_eq!(
+        common::strings(&v["skipped"]),
+        set(&["child", "grandchild"])
+    );
     assert_eq!(
         common::executed(&v),
         set(&["root", "sibling", "sibling2", "alone"])
@@ -64,7 +67,10 @@ fn failed_node_skips_dependants_and_study_goes_on() {
     assert_eq!(code, 1);
     assert!(common::executed(&v).is_empty(), "{v:#}");
     assert_eq!(v["failed"][0]["path"], "bad");
-    assert_eq!(common::strings(&v["skipped"]), set(&["child", "grandchild"]));
+    assert_eq!(
+        common::strings(&v["skipped"]),
+        set(&["child", "grandchild"])
+    );
 
     // Fixed, the failed node and the skipped ones run; nothing else does.
     env.write(&GRAPH.replace("params = { fail = true }", "params = { fail = false }"));
@@ -110,7 +116,10 @@ fn failed_command_shows_its_log_tail() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("FAIL  tool: command exited with 7"), "{text}");
     assert!(text.contains("      | boom-tail"), "{text}");
-    assert!(text.contains("skip  after (an upstream node failed)"), "{text}");
+    assert!(
+        text.contains("skip  after (an upstream node failed)"),
+        "{text}"
+    );
 
     // `explain` of a failed node reports the failure from the latest run.
     let x = env.explain("tool");

@@ -69,7 +69,11 @@ fn cross_product_paths_types_and_globs() {
         .collect();
     assert_eq!(
         ins,
-        ["design-0000/forward/s1", "design-0001/forward/s1", "design-0002/forward/s1"]
+        [
+            "design-0000/forward/s1",
+            "design-0001/forward/s1",
+            "design-0002/forward/s1"
+        ]
     );
     // A range var used as an interpolated string (not a lone placeholder) is text.
     let (_, shown) = common::json_of(&mut env.dag(&["show", "wide-09"]));
@@ -94,7 +98,11 @@ fn override_changes_exactly_the_matched_nodes() {
     assert_eq!(common::paths(&st["pending"]), set(&["collect-forward"]));
     assert_eq!(
         env.run_ok(),
-        set(&["design-0001/aft/s1", "design-0001/forward/s1", "collect-forward"])
+        set(&[
+            "design-0001/aft/s1",
+            "design-0001/forward/s1",
+            "collect-forward"
+        ])
     );
     assert_eq!(env.explain("design-0001/aft/s1")["params"]["salt"], 2);
     assert_eq!(env.explain("design-0000/aft/s1")["params"]["salt"], 1);

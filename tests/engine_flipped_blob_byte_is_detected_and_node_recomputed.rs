@@ -57,7 +57,12 @@ fn flipped_blob_byte_is_found_by_verify_and_only_its_node_reruns() {
     // Reproduced bytes are identical, so the dependants are cut off.
     assert_eq!(env.run_ok(), set(&["big"]));
     let ok = env.dag(&["cache", "verify"]).output().unwrap();
-    assert_eq!(ok.status.code(), Some(0), "{}", String::from_utf8_lossy(&ok.stdout));
+    assert_eq!(
+        ok.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&ok.stdout)
+    );
 
     // (b) Flip again, without verify, and make the consumer rerun: reading the blob fails
     // its digest, so the producer is recomputed first, then the consumer executes.
@@ -78,7 +83,10 @@ fn flipped_blob_byte_is_found_by_verify_and_only_its_node_reruns() {
         .to_string();
     assert!(why_big.starts_with("cache entry corrupt"), "{why_big}");
     // The recomputed blob is intact again.
-    assert_eq!(std::fs::read(blob_of(&env, "big")).unwrap().len(), 38 + 10000);
+    assert_eq!(
+        std::fs::read(blob_of(&env, "big")).unwrap().len(),
+        38 + 10000
+    );
     assert!(env.run_ok().is_empty());
 }
 
@@ -128,7 +136,10 @@ fn flipped_actions_log_byte_is_reported_and_only_that_node_recomputed() {
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{stderr}");
-    assert!(stderr.contains("actions.log: corrupt frame at byte"), "{stderr}");
+    assert!(
+        stderr.contains("actions.log: corrupt frame at byte"),
+        "{stderr}"
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(common::executed(&v), set(&["node-mid"]));
     assert_eq!(v["cached"], 3);
@@ -142,6 +153,11 @@ fn flipped_actions_log_byte_is_reported_and_only_that_node_recomputed() {
     // ... and after it the log is clean and every node still cached.
     assert!(env.dag(&["gc"]).output().unwrap().status.success());
     let out = env.dag(&["cache", "verify"]).output().unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stdout));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     assert!(env.run_ok().is_empty());
 }

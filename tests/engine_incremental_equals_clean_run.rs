@@ -22,7 +22,9 @@ fn to_toml(nodes: &[NodeSpec]) -> String {
     for (i, n) in nodes.iter().enumerate() {
         s.push_str(&format!("[[node]]\npath = \"n{i}\"\n"));
         match n.text {
-            Some(t) => s.push_str(&format!("stage = \"text\"\nparams = {{ text = \"t{t}\" }}\n")),
+            Some(t) => s.push_str(&format!(
+                "stage = \"text\"\nparams = {{ text = \"t{t}\" }}\n"
+            )),
             None => {
                 let ins: Vec<String> = n.inputs.iter().map(|p| format!("\"n{p}\"")).collect();
                 s.push_str(&format!(
@@ -47,7 +49,11 @@ fn run(src: &str, store: &mut Store) -> (Graph, Vec<String>) {
         force: Vec::new(),
     };
     let report = dag::engine::run(&graph, store, &opts, &AtomicBool::new(false), &Quiet);
-    assert!(report.record.failed.is_empty(), "{:?}", report.record.failed);
+    assert!(
+        report.record.failed.is_empty(),
+        "{:?}",
+        report.record.failed
+    );
     let executed = report.executed_paths(&graph);
     (graph, executed)
 }
@@ -58,7 +64,10 @@ fn results(graph: &Graph, store: &Store) -> Vec<(String, String, String)> {
         .nodes
         .iter()
         .map(|n| {
-            let key = store.actions.key_for_path(&n.path).expect("node has a record");
+            let key = store
+                .actions
+                .key_for_path(&n.path)
+                .expect("node has a record");
             let e = store.actions.get(&key).expect("live entry");
             (n.path.clone(), key.hex(), e.outputs[0].digest.hex())
         })

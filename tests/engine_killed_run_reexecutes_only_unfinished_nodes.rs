@@ -32,7 +32,10 @@ fn killed_run_reexecutes_only_unfinished_nodes() {
 
     let st = env.status();
     let k = st["fresh"].as_u64().unwrap() as usize;
-    assert!(0 < k && k < N, "fresh = {k}: kill came too early or too late");
+    assert!(
+        0 < k && k < N,
+        "fresh = {k}: kill came too early or too late"
+    );
     let fresh = strings(&st["fresh_nodes"]);
     assert_eq!(fresh.len(), k);
     let dirty = common::paths(&st["dirty"]);

@@ -24,10 +24,15 @@ fn lock_refuses_second_writer() {
     let pid = holder.id();
     // The holder writes its pid into LOCK once it has the lock.
     let t0 = Instant::now();
-    while std::fs::read_to_string(env.store.join("LOCK")).ok().map(|s| s.trim().to_string())
+    while std::fs::read_to_string(env.store.join("LOCK"))
+        .ok()
+        .map(|s| s.trim().to_string())
         != Some(pid.to_string())
     {
-        assert!(t0.elapsed() < Duration::from_secs(10), "holder never took the lock");
+        assert!(
+            t0.elapsed() < Duration::from_secs(10),
+            "holder never took the lock"
+        );
         std::thread::sleep(Duration::from_millis(10));
     }
 
@@ -42,7 +47,10 @@ fn lock_refuses_second_writer() {
         common::json_of(&mut c)
     };
     assert_eq!(code, 0, "{v:#}");
-    assert!(holder.try_wait().unwrap().is_some(), "the waiter did not wait for the holder");
+    assert!(
+        holder.try_wait().unwrap().is_some(),
+        "the waiter did not wait for the holder"
+    );
     assert!(holder.wait().unwrap().success());
     assert!(common::executed(&v).is_empty(), "{v:#}");
     assert_eq!(v["cached"], 1);

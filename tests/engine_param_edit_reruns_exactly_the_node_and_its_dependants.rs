@@ -69,7 +69,10 @@ fn param_edit_reruns_exactly_the_node_and_its_dependants() {
     let c = env.explain("c");
     assert_eq!(c["status"], "executed");
     let why = c["why"][0].as_str().unwrap();
-    assert!(why.starts_with("input in changed") && why.ends_with("(from b)"), "{why}");
+    assert!(
+        why.starts_with("input in changed") && why.ends_with("(from b)"),
+        "{why}"
+    );
     // An untouched node is reported as cached relative to the latest run.
     assert_eq!(env.explain("side")["status"], "cached");
 

@@ -4,8 +4,8 @@
 use dag::engine::dirty::DirtyReason;
 use dag::engine::stage::ANY;
 use dag::engine::{
-    Graph, InputSpec, Inputs, OutputSpec, Outputs, ParamError, Params, Quiet, Registry,
-    RunOptions, Stage, StageCtx, StageError, Store, Outcome,
+    Graph, InputSpec, Inputs, Outcome, OutputSpec, Outputs, ParamError, Params, Quiet, Registry,
+    RunOptions, Stage, StageCtx, StageError, Store,
 };
 use std::path::Path;
 use std::sync::Arc;
@@ -81,7 +81,11 @@ fn run_with(version: u32, store: &mut Store) -> (Vec<String>, Graph, Vec<Outcome
         force: Vec::new(),
     };
     let report = dag::engine::run(&graph, store, &opts, &AtomicBool::new(false), &Quiet);
-    assert!(report.record.failed.is_empty(), "{:?}", report.record.failed);
+    assert!(
+        report.record.failed.is_empty(),
+        "{:?}",
+        report.record.failed
+    );
     (report.executed_paths(&graph), graph, report.outcomes)
 }
 

@@ -32,14 +32,18 @@ impl Env {
     /// `dag ARGS` with the store selected through `DAG_STORE` (works for every subcommand).
     pub fn dag(&self, args: &[&str]) -> Command {
         let mut c = Command::cargo_bin("dag").expect("dag binary");
-        c.env("DAG_STORE", &self.store).current_dir(self.dir.path()).args(args);
+        c.env("DAG_STORE", &self.store)
+            .current_dir(self.dir.path())
+            .args(args);
         c
     }
 
     /// A plain `std::process::Command` for the binary (to spawn, kill, or pipe by hand).
     pub fn dag_std(&self, args: &[&str]) -> std::process::Command {
         let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_dag"));
-        c.env("DAG_STORE", &self.store).current_dir(self.dir.path()).args(args);
+        c.env("DAG_STORE", &self.store)
+            .current_dir(self.dir.path())
+            .args(args);
         c
     }
 
