@@ -126,6 +126,11 @@ pub fn dirty_reasons(
 ) -> Vec<DirtyReason> {
     let n = &graph.nodes[i];
     let Some(prev) = actions.record_for_path(&n.path) else {
+        // The path resolved to this very key before, but its entry was dropped (cache
+        // verify, a corrupt input): not a new node.
+        if actions.key_for_path(&n.path) == Some(*key) {
+            return vec![DirtyReason::CacheMiss];
+        }
         return vec![DirtyReason::NewNode];
     };
     if prev.key == *key {
