@@ -249,10 +249,10 @@ impl Stage for Smooth {
     }
 }
 
-fn parse(src: &str) -> Result<Graph, dag::engine::GraphError> {
+fn parse(src: &str) -> Result<Graph, Box<dag::engine::GraphError>> {
     let mut reg: Registry = dag::engine::builtin::registry();
     reg.register(Arc::new(Smooth));
-    Graph::parse(Path::new("typed.toml"), src, &reg)
+    Graph::parse(Path::new("typed.toml"), src, &reg).map_err(Box::new)
 }
 
 #[test]

@@ -54,6 +54,14 @@ fn flipped_blob_byte_is_found_by_verify_and_only_its_node_reruns() {
     assert_eq!(out.status.code(), Some(1), "{text}");
     assert!(text.contains("corrupt: big "), "{text}");
     assert!(text.contains("CORRUPTION FOUND"), "{text}");
+    // The dropped entry is reported as a cache miss of a known node, not as a new node.
+    let st = env.status();
+    assert_eq!(
+        st["dirty"],
+        serde_json::json!([{ "path": "big", "why": [
+            "no cache entry for an unchanged node (collected or new store)"
+        ] }])
+    );
     // Reproduced bytes are identical, so the dependants are cut off.
     assert_eq!(env.run_ok(), set(&["big"]));
     let ok = env.dag(&["cache", "verify"]).output().unwrap();
