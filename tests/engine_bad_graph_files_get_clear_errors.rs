@@ -242,10 +242,7 @@ impl Stage for Smooth {
         Ok(())
     }
     fn run(&self, _: &StageCtx<'_>, _: &Params, i: &Inputs) -> Result<Outputs, StageError> {
-        Ok(Outputs {
-            payloads: vec![i.one("mesh")?.to_vec()],
-            log: None,
-        })
+        Ok(Outputs::new(vec![i.one("mesh")?.to_vec()]))
     }
 }
 

@@ -33,10 +33,7 @@ impl Stage for Upper {
         Ok(())
     }
     fn run(&self, _: &StageCtx<'_>, _: &Params, inputs: &Inputs) -> Result<Outputs, StageError> {
-        Ok(Outputs {
-            payloads: vec![inputs.one("in")?.to_ascii_uppercase()],
-            log: None,
-        })
+        Ok(Outputs::new(vec![inputs.one("in")?.to_ascii_uppercase()]))
     }
 }
 
