@@ -1,0 +1,50 @@
+//! `Verdict<T>`: a domain result or a recorded rejection of the design.
+//!
+//! A design that fails a check (cushion past the bench end, an unsettled occupant…) is a
+//! *result*, not an engine failure: it is cached like any artifact, flagged in the run
+//! summary, and every downstream stage passes the rejection on instead of running, so the
+//! study table can list each design with its reason and the rest of the study goes on.
+use serde::{Deserialize, Serialize};
+
+/// Why a design left the pipeline, and where.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Rejected {
+    /// The stage kind that rejected it (`booster`, `position`, …).
+    pub stage: String,
+    /// The check that failed.
+    pub check: String,
+    /// Measured and allowed values.
+    pub detail: String,
+}
+
+/// A stage result for one design.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Verdict<T> {
+    Ok(T),
+    Rejected(Rejected),
+}
+
+impl<T> Verdict<T> {
+    /// The value, or the rejection to pass on.
+    pub fn ok(self) -> Result<T, Rejected> {
+        match self {
+            Verdict::Ok(v) => Ok(v),
+            Verdict::Rejected(r) => Err(r),
+        }
+    }
+
+    /// The irregularity flag this verdict raises in the run summary, if any.
+    pub fn flag(&self) -> Option<String> {
+        match self {
+            Verdict::Ok(_) => None,
+            Verdict::Rejected(r) => Some(format!("rejected by {} check {}: {}", r.stage, r.check, r.detail)),
+        }
+    }
+}
+
+impl Rejected {
+    /// The flag raised by a stage that passes an upstream rejection on.
+    pub fn passed_on_flag(&self) -> String {
+        format!("not run: design rejected upstream by {} ({})", self.stage, self.check)
+    }
+}
