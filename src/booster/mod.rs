@@ -11,6 +11,7 @@ pub mod checks;
 pub mod demo;
 pub mod error;
 pub mod estimates;
+pub mod export;
 mod geom;
 pub mod guides;
 pub mod hex;
