@@ -209,12 +209,29 @@ fn write_booster(d: &mut Deck, b: &Booster) {
 /// Legacy VTK grid of the booster mesh (hexahedra and cover quads) and, optionally, the
 /// bench; cell data `part_id`.
 pub fn booster_vtk(b: &Booster, bench: Option<&Bench>) -> Result<String, ExportError> {
-    let mut g = VtkGrid::new("dag booster mesh (mm)");
-    let mut part_ids = Vec::new();
     let mut meshes = vec![&b.mesh];
     if let Some(bench) = bench {
         meshes.push(&bench.mesh);
     }
+    meshes_vtk("dag booster mesh (mm)", &meshes)
+}
+
+/// VTK of the bench foam mesh alone.
+pub fn bench_vtk(bench: &Bench) -> Result<String, ExportError> {
+    meshes_vtk("dag FMVSS 213 bench mesh (mm)", &[&bench.mesh])
+}
+
+/// The LS-DYNA deck of the bench alone (foam blocks, material, curve, fixed faces).
+pub fn bench_deck(bench: &Bench, title: &str) -> Result<String, ExportError> {
+    let mut d = Deck::new(title);
+    write_bench(&mut d, bench);
+    Ok(d.try_finish()?)
+}
+
+/// Hexahedra and quads of several meshes in one grid, with the part id per cell.
+fn meshes_vtk(title: &str, meshes: &[&Mesh]) -> Result<String, ExportError> {
+    let mut g = VtkGrid::new(title);
+    let mut part_ids = Vec::new();
     for m in meshes {
         let pts: Vec<[f64; 3]> = m.nodes.iter().map(|n| n.xyz_mm).collect();
         let off = g.add_points(&pts)?;

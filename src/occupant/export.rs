@@ -44,7 +44,10 @@ pub fn tessellate(model: &OccupantModel, state: &OccupantState) -> Vec<ShapeMesh
                         ShapeKind::Ellipsoid { semi_axes_mm: a } => {
                             Vector3::new(a[0] * s * ph.cos(), a[1] * s * ph.sin(), a[2] * co)
                         }
-                        ShapeKind::Capsule { half_length_mm: h, radius_mm: r } => {
+                        ShapeKind::Capsule {
+                            half_length_mm: h,
+                            radius_mm: r,
+                        } => {
                             let z = if co >= 0.0 { h + r * co } else { -h + r * co };
                             Vector3::new(r * s * ph.cos(), r * s * ph.sin(), z)
                         }
@@ -53,7 +56,10 @@ pub fn tessellate(model: &OccupantModel, state: &OccupantState) -> Vec<ShapeMesh
                     points.push([g.x, g.y, g.z]);
                 }
             }
-            out.push(ShapeMesh { segment: si, points });
+            out.push(ShapeMesh {
+                segment: si,
+                points,
+            });
         }
     }
     out
@@ -89,11 +95,17 @@ fn hull(mut p: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
     if p.len() < 3 {
         return p;
     }
-    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
+        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    };
     let mut h: Vec<[f64; 2]> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = h.len();
-        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
+            Box::new(p.iter())
+        } else {
+            Box::new(p.iter().rev())
+        };
         for &q in iter {
             while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], q) <= 0.0 {
                 h.pop();
@@ -106,10 +118,18 @@ fn hull(mut p: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
 }
 
 /// Sagittal outlines (XZ) of every contact shape: the hull of its projected surface.
-pub fn sagittal_outlines(model: &OccupantModel, state: &OccupantState) -> Vec<(usize, Vec<[f64; 2]>)> {
+pub fn sagittal_outlines(
+    model: &OccupantModel,
+    state: &OccupantState,
+) -> Vec<(usize, Vec<[f64; 2]>)> {
     tessellate(model, state)
         .into_iter()
-        .map(|m| (m.segment, hull(m.points.iter().map(|p| [p[0], p[2]]).collect())))
+        .map(|m| {
+            (
+                m.segment,
+                hull(m.points.iter().map(|p| [p[0], p[2]]).collect()),
+            )
+        })
         .collect()
 }
 
@@ -130,18 +150,33 @@ pub fn svg_placement(
         lo = [lo[0].min(p[0]), lo[1].min(p[1])];
         hi = [hi[0].max(p[0]), hi[1].max(p[1])];
     };
-    shapes.iter().flat_map(|(_, o)| o.iter()).for_each(|p| grow(*p));
-    outlines.iter().flat_map(|(_, o)| o.iter()).for_each(|p| grow(*p));
+    shapes
+        .iter()
+        .flat_map(|(_, o)| o.iter())
+        .for_each(|p| grow(*p));
+    outlines
+        .iter()
+        .flat_map(|(_, o)| o.iter())
+        .for_each(|p| grow(*p));
     let mut svg = Svg::new(lo, hi, 60.0);
     let bench_style = Style::line("#1f77b4", 1.5).with_fill("#dbe9f6");
     let booster_style = Style::line("#d62728", 1.5).with_fill("#f9dcdc");
     svg.group("seat");
     for (name, o) in outlines {
-        let st = if name.starts_with("bench") { &bench_style } else { &booster_style };
+        let st = if name.starts_with("bench") {
+            &bench_style
+        } else {
+            &booster_style
+        };
         svg.polygon(o, st);
     }
     let surf = Style::line("#333333", 0.8).dashed("4 2");
-    for s in [&seat.bench_cushion, &seat.bench_back, &seat.booster_cushion_1, &seat.booster_cushion_2] {
+    for s in [
+        &seat.bench_cushion,
+        &seat.bench_back,
+        &seat.booster_cushion_1,
+        &seat.booster_cushion_2,
+    ] {
         svg.polyline(&s.points_xz_mm, &surf);
     }
     if let Some(b) = &seat.booster_seatback {
@@ -154,7 +189,11 @@ pub fn svg_placement(
         svg.polygon(o, &occ);
     }
     for lm in &placement.state.landmarks {
-        svg.circle([lm.position_mm[0], lm.position_mm[2]], 3.0, &Style::filled("#000000"));
+        svg.circle(
+            [lm.position_mm[0], lm.position_mm[2]],
+            3.0,
+            &Style::filled("#000000"),
+        );
     }
     svg.end_group();
     // The target gap: PSIS midpoint to the seatback line along its normal.
@@ -166,8 +205,19 @@ pub fn svg_placement(
         let ax = [f.axis_xz[0] / n, f.axis_xz[1] / n];
         let rel = [m[0] - f.origin_xz_mm[0], m[1] - f.origin_xz_mm[1]];
         let along = rel[0] * ax[0] + rel[1] * ax[1];
-        let foot = [f.origin_xz_mm[0] + along * ax[0], f.origin_xz_mm[1] + along * ax[1]];
-        svg.dimension_offset(m, foot, &format!("PSIS gap {:.1} mm (target {:.0})", placement.psis_gap_mm, seat.psis_gap_target_mm), -40.0);
+        let foot = [
+            f.origin_xz_mm[0] + along * ax[0],
+            f.origin_xz_mm[1] + along * ax[1],
+        ];
+        svg.dimension_offset(
+            m,
+            foot,
+            &format!(
+                "PSIS gap {:.1} mm (target {:.0})",
+                placement.psis_gap_mm, seat.psis_gap_target_mm
+            ),
+            -40.0,
+        );
     }
     svg.text(
         [lo[0], hi[1] + 30.0],
@@ -182,11 +232,19 @@ pub fn svg_placement(
 
 /// An LS-DYNA deck placing the seed model file with the positioning transform
 /// (`x' = R x + t`: rotate about the global origin, then translate).
-pub fn transform_deck(placement: &Placement, seed_model_file: &str, title: &str) -> Result<String, String> {
+pub fn transform_deck(
+    placement: &Placement,
+    seed_model_file: &str,
+    title: &str,
+) -> Result<String, String> {
     let q = uq(placement.transform.rotation_wxyz);
     let mut ops = Vec::new();
     if let Some((axis, angle)) = q.axis_angle() {
-        ops.push(TransformOp::Rotate { axis: [axis.x, axis.y, axis.z], point: [0.0, 0.0, 0.0], angle_deg: angle.to_degrees() });
+        ops.push(TransformOp::Rotate {
+            axis: [axis.x, axis.y, axis.z],
+            point: [0.0, 0.0, 0.0],
+            angle_deg: angle.to_degrees(),
+        });
     }
     ops.push(TransformOp::Translate(placement.transform.translation_mm));
     let mut d = Deck::new(title);

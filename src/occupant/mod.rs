@@ -17,6 +17,7 @@
 
 pub mod anthropometry;
 pub mod error;
+pub mod export;
 pub(crate) mod gjk;
 pub mod interference;
 pub mod joints;

@@ -3,9 +3,13 @@
 use super::adapt::{input, output, settings, settings_at_run, show_json};
 use super::study::DESIGN;
 use super::verdict::{Rejected, Verdict};
-use crate::booster::{Bench, BenchSettings, Booster, BoosterError, BoosterSettings, BoosterSpec, build, build_bench};
-use crate::engine::stage::{InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError};
+use crate::booster::{
+    Bench, BenchSettings, Booster, BoosterError, BoosterSettings, BoosterSpec, build, build_bench,
+};
 use crate::engine::Params;
+use crate::engine::stage::{
+    InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
+};
 use crate::study::Design;
 
 /// Artifact type of the bench.
@@ -83,7 +87,10 @@ impl Stage for BoosterStage {
         "step 2: parametric booster (profile, hex mesh, covers, materials, joint, ISOFIX, guides, checks)"
     }
     fn inputs(&self, _: &Params) -> Vec<InputSpec> {
-        vec![InputSpec::one("design", DESIGN), InputSpec::one("bench", BENCH)]
+        vec![
+            InputSpec::one("design", DESIGN),
+            InputSpec::one("bench", BENCH),
+        ]
     }
     fn outputs(&self, _: &Params) -> Vec<OutputSpec> {
         vec![OutputSpec::new("booster", BOOSTER)]
@@ -92,7 +99,12 @@ impl Stage for BoosterStage {
         let s: BoosterSettings = settings(params, &[])?;
         s.validate().map_err(|e| ParamError::new("", e.to_string()))
     }
-    fn run(&self, _: &StageCtx<'_>, params: &Params, inputs: &Inputs) -> Result<Outputs, StageError> {
+    fn run(
+        &self,
+        _: &StageCtx<'_>,
+        params: &Params,
+        inputs: &Inputs,
+    ) -> Result<Outputs, StageError> {
         let s: BoosterSettings = settings_at_run(params, &[])?;
         let design: Design = input(inputs, "design")?;
         let bench: Bench = input(inputs, "bench")?;
@@ -108,7 +120,11 @@ impl Stage for BoosterStage {
             Err(e) => return Err(StageError::msg(format!("design {}: {e}", design.index))),
         };
         let flags = verdict.flag().into_iter().collect();
-        Ok(Outputs { payloads: vec![output(&verdict)], log: None, flags })
+        Ok(Outputs {
+            payloads: vec![output(&verdict)],
+            log: None,
+            flags,
+        })
     }
     fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
         // The mesh is large: show the summary, not every node.
@@ -137,7 +153,8 @@ impl Stage for BoosterStage {
         inputs: &Inputs,
         dir: &std::path::Path,
     ) -> Result<Vec<std::path::PathBuf>, StageError> {
-        let v: Verdict<Booster> = crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
+        let v: Verdict<Booster> =
+            crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
         let bench: Bench = input(inputs, "bench")?;
         match v {
             Verdict::Ok(b) => super::files::write_booster(node, &b, &bench, dir),

@@ -3,7 +3,11 @@
 //! [`registry`] is what the CLI resolves graph files against: the engine's built-in stages
 //! (`command`, and the synthetic `text` and `fold`) plus every domain stage.
 pub mod adapt;
+pub mod booster;
+mod files;
+pub mod occupant;
 pub mod study;
+pub mod verdict;
 
 use crate::engine::stage::Registry;
 use std::sync::Arc;
@@ -13,5 +17,10 @@ pub fn registry() -> Registry {
     let mut r = crate::engine::builtin::registry();
     r.register(Arc::new(study::Sample));
     r.register(Arc::new(study::DesignStage));
+    r.register(Arc::new(booster::BenchStage));
+    r.register(Arc::new(booster::BoosterStage));
+    r.register(Arc::new(occupant::OccupantStage));
+    r.register(Arc::new(occupant::SeedStage));
+    r.register(Arc::new(occupant::PositionStage));
     r
 }

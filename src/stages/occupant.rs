@@ -6,7 +6,9 @@ use super::booster::{BENCH, BOOSTER};
 use super::study::DESIGN;
 use super::verdict::{Rejected, Verdict};
 use crate::booster::{Bench, Booster};
-use crate::engine::stage::{InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError};
+use crate::engine::stage::{
+    InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
+};
 use crate::engine::{ParamValue, Params};
 use crate::occupant::position::{Placement, SagittalFrame, SeatGeometry};
 use crate::occupant::seeds::{Seed, seed_of};
@@ -50,12 +52,17 @@ impl Stage for OccupantStage {
     }
     fn check(&self, params: &Params) -> Result<(), ParamError> {
         let s: OccupantSettings = settings(params, &[])?;
-        OccupantModel::build(&s).map(|_| ()).map_err(|e| ParamError::new("", e.to_string()))
+        OccupantModel::build(&s)
+            .map(|_| ())
+            .map_err(|e| ParamError::new("", e.to_string()))
     }
     fn run(&self, _: &StageCtx<'_>, params: &Params, _: &Inputs) -> Result<Outputs, StageError> {
         let s: OccupantSettings = settings_at_run(params, &[])?;
         let model = OccupantModel::build(&s).map_err(|e| StageError::msg(e.to_string()))?;
-        Ok(Outputs::new(vec![output(&OccupantArtifact { settings: s, model })]))
+        Ok(Outputs::new(vec![output(&OccupantArtifact {
+            settings: s,
+            model,
+        })]))
     }
     fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
         show_json::<OccupantArtifact>(payload)
@@ -65,7 +72,10 @@ impl Stage for OccupantStage {
 fn index_param(params: &Params, name: &str, count: usize) -> Result<usize, ParamError> {
     match params.get(name) {
         Some(ParamValue::Int(i)) if *i >= 0 && (*i as usize) < count => Ok(*i as usize),
-        Some(v) => Err(ParamError::new(name, format!("must be an integer in 0..{count}, got {v}"))),
+        Some(v) => Err(ParamError::new(
+            name,
+            format!("must be an integer in 0..{count}, got {v}"),
+        )),
         None => Err(ParamError::new(name, format!("required (0..{count})"))),
     }
 }
@@ -94,16 +104,25 @@ impl Stage for SeedStage {
         index_param(params, "extension", 6)?;
         for k in params.0.keys() {
             if k != "recline" && k != "extension" {
-                return Err(ParamError::new(k, "unknown parameter (seed takes recline, extension)"));
+                return Err(ParamError::new(
+                    k,
+                    "unknown parameter (seed takes recline, extension)",
+                ));
             }
         }
         Ok(())
     }
-    fn run(&self, _: &StageCtx<'_>, params: &Params, inputs: &Inputs) -> Result<Outputs, StageError> {
+    fn run(
+        &self,
+        _: &StageCtx<'_>,
+        params: &Params,
+        inputs: &Inputs,
+    ) -> Result<Outputs, StageError> {
         let r = index_param(params, "recline", 5).map_err(|e| StageError::msg(e.to_string()))?;
         let e = index_param(params, "extension", 6).map_err(|e| StageError::msg(e.to_string()))?;
         let occ: OccupantArtifact = input(inputs, "occupant")?;
-        let seed = seed_of(&occ.model, r, e, &occ.settings).map_err(|e| StageError::msg(e.to_string()))?;
+        let seed =
+            seed_of(&occ.model, r, e, &occ.settings).map_err(|e| StageError::msg(e.to_string()))?;
         Ok(Outputs::new(vec![output(&seed)]))
     }
     fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
@@ -119,7 +138,10 @@ pub fn seat_geometry(booster: &Booster, bench: &Bench, psis_gap_target_mm: f64) 
     let seatback = (!booster.surfaces.seatback_front_mm.is_empty()).then(|| {
         let mut pts = booster.surfaces.seatback_front_mm.clone();
         pts.reverse(); // bottom-up -> top-down
-        Surface { points_xz_mm: pts, width_mm: booster.surfaces.seatback_width_mm }
+        Surface {
+            points_xz_mm: pts,
+            width_mm: booster.surfaces.seatback_width_mm,
+        }
     });
     SeatGeometry {
         bench_cushion: Surface {
@@ -130,13 +152,23 @@ pub fn seat_geometry(booster: &Booster, bench: &Bench, psis_gap_target_mm: f64) 
             points_xz_mm: vec![bench.back.surface_end_mm, bench.back.surface_start_mm],
             width_mm: bench.back.width_mm,
         },
-        booster_cushion_1: Surface { points_xz_mm: vec![p.bight_mm, p.seatpan_inflection_mm], width_mm: cushion_w },
+        booster_cushion_1: Surface {
+            points_xz_mm: vec![p.bight_mm, p.seatpan_inflection_mm],
+            width_mm: cushion_w,
+        },
         booster_cushion_2: Surface {
-            points_xz_mm: vec![p.seatpan_inflection_mm, p.seatpan_end_mm, p.cushion_bottom_front_mm],
+            points_xz_mm: vec![
+                p.seatpan_inflection_mm,
+                p.seatpan_end_mm,
+                p.cushion_bottom_front_mm,
+            ],
             width_mm: cushion_w,
         },
         booster_seatback: seatback,
-        seatback_frame: SagittalFrame { origin_xz_mm: xz(p.seatback_frame.origin_mm), axis_xz: xz(p.seatback_frame.x_axis) },
+        seatback_frame: SagittalFrame {
+            origin_xz_mm: xz(p.seatback_frame.origin_mm),
+            axis_xz: xz(p.seatback_frame.x_axis),
+        },
         psis_gap_target_mm,
     }
 }
@@ -177,17 +209,29 @@ impl Stage for PositionStage {
         settings::<PositionSettings>(params, &["seed_model"]).map(|_| ())?;
         match params.get("seed_model") {
             None | Some(ParamValue::Str(_)) => Ok(()),
-            Some(v) => Err(ParamError::new("seed_model", format!("must be a file path, got {v}"))),
+            Some(v) => Err(ParamError::new(
+                "seed_model",
+                format!("must be a file path, got {v}"),
+            )),
         }
     }
-    fn run(&self, _: &StageCtx<'_>, params: &Params, inputs: &Inputs) -> Result<Outputs, StageError> {
+    fn run(
+        &self,
+        _: &StageCtx<'_>,
+        params: &Params,
+        inputs: &Inputs,
+    ) -> Result<Outputs, StageError> {
         let cfg: PositionSettings = settings_at_run(params, &["seed_model"])?;
         let design: Design = input(inputs, "design")?;
         let booster: Verdict<Booster> = input(inputs, "booster")?;
         let verdict: Verdict<Positioned> = match booster.ok() {
             Err(r) => {
                 let flag = r.passed_on_flag();
-                return Ok(Outputs { payloads: vec![output(&Verdict::<Positioned>::Rejected(r))], log: None, flags: vec![flag] });
+                return Ok(Outputs {
+                    payloads: vec![output(&Verdict::<Positioned>::Rejected(r))],
+                    log: None,
+                    flags: vec![flag],
+                });
             }
             Ok(booster) => {
                 let bench: Bench = input(inputs, "bench")?;
@@ -205,7 +249,11 @@ impl Stage for PositionStage {
             }
         };
         let flags = verdict.flag().into_iter().collect();
-        Ok(Outputs { payloads: vec![output(&verdict)], log: None, flags })
+        Ok(Outputs {
+            payloads: vec![output(&verdict)],
+            log: None,
+            flags,
+        })
     }
     fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
         match crate::engine::codec::decode::<Verdict<Positioned>>(payload) {
@@ -230,13 +278,24 @@ impl Stage for PositionStage {
         inputs: &Inputs,
         dir: &std::path::Path,
     ) -> Result<Vec<std::path::PathBuf>, StageError> {
-        let v: Verdict<Positioned> = crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
-        let p = v.ok().map_err(|r| StageError::msg(format!("{node} was rejected ({}: {})", r.check, r.detail)))?;
+        let v: Verdict<Positioned> =
+            crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
+        let p = v.ok().map_err(|r| {
+            StageError::msg(format!("{node} was rejected ({}: {})", r.check, r.detail))
+        })?;
         let occ: OccupantArtifact = input(inputs, "occupant")?;
         let booster: Verdict<Booster> = input(inputs, "booster")?;
         let booster = booster.ok().map_err(|r| StageError::msg(r.detail))?;
         let bench: Bench = input(inputs, "bench")?;
-        super::files::write_placement(node, &p, &occ.model, &booster, &bench, params.str("seed_model"), dir)
+        super::files::write_placement(
+            node,
+            &p,
+            &occ.model,
+            &booster,
+            &bench,
+            params.str("seed_model"),
+            dir,
+        )
     }
 }
 

@@ -37,7 +37,10 @@ impl<T> Verdict<T> {
     pub fn flag(&self) -> Option<String> {
         match self {
             Verdict::Ok(_) => None,
-            Verdict::Rejected(r) => Some(format!("rejected by {} check {}: {}", r.stage, r.check, r.detail)),
+            Verdict::Rejected(r) => Some(format!(
+                "rejected by {} check {}: {}",
+                r.stage, r.check, r.detail
+            )),
         }
     }
 }
@@ -45,6 +48,9 @@ impl<T> Verdict<T> {
 impl Rejected {
     /// The flag raised by a stage that passes an upstream rejection on.
     pub fn passed_on_flag(&self) -> String {
-        format!("not run: design rejected upstream by {} ({})", self.stage, self.check)
+        format!(
+            "not run: design rejected upstream by {} ({})",
+            self.stage, self.check
+        )
     }
 }

@@ -1,0 +1,104 @@
+//! Writing exchange files for `dag export`: names, directories, and which domain writer
+//! produces which file.
+use super::occupant::Positioned;
+use crate::booster::export::{bench_deck, bench_vtk, booster_deck, booster_vtk, profile_svg};
+use crate::booster::{Bench, Booster};
+use crate::engine::stage::StageError;
+use crate::occupant::OccupantModel;
+use crate::occupant::export::{svg_placement, transform_deck, vtk};
+use std::path::{Path, PathBuf};
+
+/// `design-0007/booster` -> `design-0007_booster`.
+fn stem(node: &str) -> String {
+    node.replace('/', "_")
+}
+
+fn write(dir: &Path, name: String, text: &str) -> Result<PathBuf, StageError> {
+    let p = dir.join(name);
+    std::fs::write(&p, text).map_err(|e| StageError::msg(format!("{}: {e}", p.display())))?;
+    Ok(p)
+}
+
+/// Bench: keyword deck and VTK.
+pub fn write_bench(node: &str, bench: &Bench, dir: &Path) -> Result<Vec<PathBuf>, StageError> {
+    let s = stem(node);
+    let deck = bench_deck(bench, &format!("dag {node}: updated FMVSS 213 bench"))
+        .map_err(|e| StageError::msg(e.to_string()))?;
+    let vtk = bench_vtk(bench).map_err(|e| StageError::msg(e.to_string()))?;
+    Ok(vec![
+        write(dir, format!("{s}.k"), &deck)?,
+        write(dir, format!("{s}.vtk"), &vtk)?,
+    ])
+}
+
+/// Booster: deck of booster and bench, VTK of both meshes, SVG profile (Figs. 4 and 7).
+pub fn write_booster(
+    node: &str,
+    b: &Booster,
+    bench: &Bench,
+    dir: &Path,
+) -> Result<Vec<PathBuf>, StageError> {
+    let s = stem(node);
+    let deck = booster_deck(b, bench, &format!("dag {node}"))
+        .map_err(|e| StageError::msg(e.to_string()))?;
+    let vtk = booster_vtk(b, Some(bench)).map_err(|e| StageError::msg(e.to_string()))?;
+    let svg = profile_svg(b, bench);
+    Ok(vec![
+        write(dir, format!("{s}.k"), &deck)?,
+        write(dir, format!("{s}.vtk"), &vtk)?,
+        write(dir, format!("{s}.svg"), &svg)?,
+    ])
+}
+
+/// Placement: SVG like Fig. 12, VTK of the placed occupant, and (when the graph names a
+/// seed model file) the `*INCLUDE_TRANSFORM` deck placing it. `{recline}` and `{extension}`
+/// in the file name are replaced by the chosen seed's indices (one PIPER file per seed).
+pub fn write_placement(
+    node: &str,
+    p: &Positioned,
+    model: &OccupantModel,
+    booster: &Booster,
+    bench: &Bench,
+    seed_model: Option<&str>,
+    dir: &Path,
+) -> Result<Vec<PathBuf>, StageError> {
+    let s = stem(node);
+    let outlines = vec![
+        ("bench cushion", bench.cushion.corners_mm.to_vec()),
+        ("bench back", bench.back.corners_mm.to_vec()),
+        (
+            "booster cushion",
+            booster.profile.cushion_outline_mm.clone(),
+        ),
+        (
+            "booster seatback",
+            booster.profile.seatback_outline_mm.clone(),
+        ),
+    ];
+    let outlines: Vec<(&str, Vec<[f64; 2]>)> =
+        outlines.into_iter().filter(|(_, o)| o.len() >= 3).collect();
+    let svg = svg_placement(model, &p.placement, &p.seat, &outlines, node);
+    let vtk = vtk(
+        model,
+        &p.placement.state,
+        &format!("dag {node}: placed occupant (mm)"),
+    )
+    .map_err(|e| StageError::msg(e.to_string()))?;
+    let mut out = vec![
+        write(dir, format!("{s}.svg"), &svg)?,
+        write(dir, format!("{s}.vtk"), &vtk)?,
+    ];
+    if let Some(file) = seed_model {
+        let file = file
+            .replace("{recline}", &p.placement.recline_index.to_string())
+            .replace("{extension}", &p.placement.extension_index.to_string());
+        let deck = transform_deck(
+            &p.placement,
+            &file,
+            &format!("dag {node}: occupant placement"),
+        )
+        .map_err(StageError::msg)?;
+        out.push(write(dir, format!("{s}.transform.k"), &deck)?);
+    }
+    Ok(out)
+}
