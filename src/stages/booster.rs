@@ -1,7 +1,7 @@
 //! Pipeline step 2 as engine stages: `bench` (shared: the updated FMVSS 213 bench) and
 //! `booster` (one per design: profile, mesh, materials, guides, fit checks).
 use super::adapt::{input, output, settings, settings_at_run, show_json};
-use super::study::DESIGN;
+use super::study::BOOSTER_SPEC;
 use super::verdict::{Rejected, Verdict};
 use crate::booster::{
     Bench, BenchSettings, Booster, BoosterError, BoosterSettings, BoosterSpec, build, build_bench,
@@ -88,7 +88,7 @@ impl Stage for BoosterStage {
     }
     fn inputs(&self, _: &Params) -> Vec<InputSpec> {
         vec![
-            InputSpec::one("design", DESIGN),
+            InputSpec::one("spec", BOOSTER_SPEC),
             InputSpec::one("bench", BENCH),
         ]
     }
@@ -106,9 +106,8 @@ impl Stage for BoosterStage {
         inputs: &Inputs,
     ) -> Result<Outputs, StageError> {
         let s: BoosterSettings = settings_at_run(params, &[])?;
-        let design: Design = input(inputs, "design")?;
+        let spec: BoosterSpec = input(inputs, "spec")?;
         let bench: Bench = input(inputs, "bench")?;
-        let spec = spec_of(&design).map_err(StageError::msg)?;
         let verdict: Verdict<Booster> = match build(&spec, &bench, &s) {
             Ok(b) => Verdict::Ok(b),
             Err(BoosterError::Rejected(r)) => Verdict::Rejected(Rejected {
@@ -117,7 +116,7 @@ impl Stage for BoosterStage {
                 detail: r.detail,
             }),
             // A spec or settings error is a bug upstream or a bad override: fail the node.
-            Err(e) => return Err(StageError::msg(format!("design {}: {e}", design.index))),
+            Err(e) => return Err(StageError::msg(e.to_string())),
         };
         let flags = verdict.flag().into_iter().collect();
         Ok(Outputs {

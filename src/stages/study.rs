@@ -15,6 +15,8 @@ use serde::{Deserialize, Serialize};
 
 /// Artifact type of one design.
 pub const DESIGN: &str = "design";
+/// Artifact type of a booster spec (the Table II booster parameters of a design only).
+pub const BOOSTER_SPEC: &str = "booster-spec";
 /// Artifact type of the whole sample table.
 pub const DESIGN_TABLE: &str = "design-table";
 
@@ -247,7 +249,7 @@ impl Stage for DesignStage {
         vec![InputSpec::one("sample", DESIGN)]
     }
     fn outputs(&self, _: &Params) -> Vec<OutputSpec> {
-        vec![OutputSpec::new("design", DESIGN)]
+        vec![OutputSpec::new("design", DESIGN), OutputSpec::new("spec", BOOSTER_SPEC)]
     }
     fn check(&self, params: &Params) -> Result<(), ParamError> {
         for k in params.0.keys() {
@@ -268,13 +270,14 @@ impl Stage for DesignStage {
     ) -> Result<Outputs, StageError> {
         let d: Design = input(inputs, "sample")?;
         let d = Self::apply(&d, params).map_err(StageError::msg)?;
-        Ok(Outputs {
-            payloads: vec![output(&d)],
-            log: None,
-            flags: Vec::new(),
-        })
+        // The booster sees only its spec, so a posture or anchor change leaves it fresh.
+        let spec = super::booster::spec_of(&d).map_err(StageError::msg)?;
+        Ok(Outputs::new(vec![output(&d), output(&spec)]))
     }
-    fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
+    fn show(&self, name: &str, payload: &[u8]) -> serde_json::Value {
+        if name == "spec" {
+            return show_json::<crate::booster::BoosterSpec>(payload);
+        }
         show_json::<Design>(payload)
     }
 }
