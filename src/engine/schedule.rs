@@ -401,6 +401,12 @@ pub fn run(
                     error,
                     log_tail,
                 } => {
+                    if cancel.load(Ordering::Relaxed) {
+                        // Stopped by the interrupt (stages abort on `cancel`): not run, not
+                        // failed, so its dependants are not run either rather than skipped.
+                        obs.finished(&graph.nodes[job.node].path, &Outcome::NotRun);
+                        continue;
+                    }
                     let oc = Outcome::Failed { error, log_tail };
                     obs.finished(&graph.nodes[job.node].path, &oc);
                     outcomes[job.node] = Some(oc);
