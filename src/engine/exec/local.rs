@@ -69,6 +69,14 @@ pub fn execute(
     job: Job,
 ) -> JobResult {
     let node = &graph.nodes[job.node];
+    if cancel.load(std::sync::atomic::Ordering::Relaxed) {
+        // Queued before an interrupt: do not start it (the scheduler reports it not run).
+        return JobResult::Failed {
+            job,
+            error: "interrupted before it started".into(),
+            log_tail: None,
+        };
+    }
     let mut items = Vec::with_capacity(job.inputs.len());
     for (name, srcs) in &job.inputs {
         let mut v = Vec::with_capacity(srcs.len());
