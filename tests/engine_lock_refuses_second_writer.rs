@@ -36,17 +36,23 @@ fn lock_refuses_second_writer() {
         std::thread::sleep(Duration::from_millis(10));
     }
 
+    // Readers take no lock: `status` answers while the writer holds the store.
+    assert_eq!(common::paths(&env.status()["dirty"]), common::set(&["slow"]));
+
     let out = env.dag(&["run", &g, "--no-wait", "-q"]).output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(3), "{stderr}");
     assert!(stderr.contains(&format!("pid {pid}")), "{stderr}");
 
     // Waiting: blocks until the holder is done, then finds everything cached.
-    let (code, v) = {
-        let mut c = env.dag(&["run", &g, "--json", "-q"]);
-        common::json_of(&mut c)
-    };
-    assert_eq!(code, 0, "{v:#}");
+    let out = env.dag(&["run", &g, "--json", "-q"]).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains(&format!("is locked by pid {pid}; waiting")),
+        "{stderr}"
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(
         holder.try_wait().unwrap().is_some(),
         "the waiter did not wait for the holder"

@@ -85,4 +85,9 @@ fn param_edit_reruns_exactly_the_node_and_its_dependants() {
         env.explain("b")["why"],
         serde_json::json!(["param salt changed 2 -> (unset)"])
     );
+
+    // Reverting to the original value finds every original entry still in the store.
+    env.write(&graph(1));
+    assert!(env.run_ok().is_empty());
+    assert_eq!(env.status()["fresh"], 7);
 }
