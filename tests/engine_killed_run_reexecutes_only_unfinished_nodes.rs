@@ -48,3 +48,24 @@ fn killed_run_reexecutes_only_unfinished_nodes() {
     assert_eq!(executed, dirty);
     assert_eq!(v["cached"].as_u64().unwrap() as usize, k);
 }
+
+#[test]
+fn torn_tail_left_by_a_killed_writer_is_truncated_and_nothing_lost() {
+    let env = Env::new(GRAPH.replace("sleep_ms = 150", "sleep_ms = 0").as_str());
+    assert_eq!(env.run_ok().len(), N);
+    let log = env.actions_log();
+    let good = std::fs::read(&log).unwrap();
+    // Half a frame at the end, as a write cut short would leave.
+    let mut torn = good.clone();
+    torn.extend_from_slice(&good[..40]);
+    std::fs::write(&log, &torn).unwrap();
+    assert_eq!(env.status()["fresh"], N as u64, "a reader ignores the torn tail");
+
+    let out = env.dag(&["run", "graph.toml", "--json", "-q"]).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.contains("actions.log: torn tail of 40 bytes truncated"), "{stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(common::executed(&v).is_empty(), "{v:#}");
+    assert_eq!(std::fs::read(&log).unwrap(), good);
+}
