@@ -81,11 +81,14 @@ fn chain(
         match store.actions.record_for_path(p) {
             Some(pr) => {
                 let mut v = json!({
-                    "node": pr.node, "stage": pr.stage, "key": pr.key.hex(),
-                    "status": status_in(run, &pr.node),
+                    "node": p, "stage": pr.stage, "key": pr.key.hex(),
+                    "status": status_in(run, p),
                     "why": pr.why.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
                     "run_id": pr.run_id,
                 });
+                if pr.node != *p {
+                    v["shared_with"] = json!(pr.node);
+                }
                 v["upstream"] = Value::Array(chain(store, run, &pr, depth - 1, seen));
                 out.push(v);
             }
@@ -171,6 +174,18 @@ pub fn explain(a: ExplainArgs) -> Result<i32, CliError> {
     let mut seen = BTreeSet::new();
     seen.insert(rec.node.clone());
     let mut v = record_json(&store, run.as_ref(), &rec);
+    // Two paths doing identical work share one entry: answer for the node asked about, and
+    // say whose record it is.
+    let asked = store
+        .actions
+        .key_for_path(&a.target)
+        .map(|_| a.target.clone())
+        .unwrap_or_else(|| rec.node.clone());
+    if asked != rec.node {
+        v["node"] = json!(asked);
+        v["status"] = json!(status_in(run.as_ref(), &asked));
+        v["shared_with"] = json!(rec.node);
+    }
     let up = chain(&store, run.as_ref(), &rec, depth, &mut seen);
     if a.json {
         v["upstream"] = Value::Array(up);
@@ -178,7 +193,13 @@ pub fn explain(a: ExplainArgs) -> Result<i32, CliError> {
         return Ok(exit::OK);
     }
     let mut s = String::new();
-    s.push_str(&format!("node     {}\n", rec.node));
+    s.push_str(&format!("node     {asked}\n"));
+    if asked != rec.node {
+        s.push_str(&format!(
+            "         (same key as {}: this is its record)\n",
+            rec.node
+        ));
+    }
     s.push_str(&format!("stage    {} v{}\n", rec.stage, rec.stage_version));
     s.push_str(&format!("key      {}\n", rec.key.hex()));
     s.push_str(&format!(
