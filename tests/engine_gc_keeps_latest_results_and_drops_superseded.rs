@@ -44,7 +44,8 @@ fn gc_keeps_latest_results_and_drops_superseded() {
 
     let dry = env.dag(&["gc", "--dry-run"]).output().unwrap();
     assert!(
-        String::from_utf8_lossy(&dry.stdout).contains("would drop 2 superseded actions and 1 blobs"),
+        String::from_utf8_lossy(&dry.stdout)
+            .contains("would drop 2 superseded actions and 1 blobs"),
         "{}",
         String::from_utf8_lossy(&dry.stdout)
     );

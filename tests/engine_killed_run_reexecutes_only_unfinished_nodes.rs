@@ -59,12 +59,22 @@ fn torn_tail_left_by_a_killed_writer_is_truncated_and_nothing_lost() {
     let mut torn = good.clone();
     torn.extend_from_slice(&good[..40]);
     std::fs::write(&log, &torn).unwrap();
-    assert_eq!(env.status()["fresh"], N as u64, "a reader ignores the torn tail");
+    assert_eq!(
+        env.status()["fresh"],
+        N as u64,
+        "a reader ignores the torn tail"
+    );
 
-    let out = env.dag(&["run", "graph.toml", "--json", "-q"]).output().unwrap();
+    let out = env
+        .dag(&["run", "graph.toml", "--json", "-q"])
+        .output()
+        .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{stderr}");
-    assert!(stderr.contains("actions.log: torn tail of 40 bytes truncated"), "{stderr}");
+    assert!(
+        stderr.contains("actions.log: torn tail of 40 bytes truncated"),
+        "{stderr}"
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(common::executed(&v).is_empty(), "{v:#}");
     assert_eq!(std::fs::read(&log).unwrap(), good);

@@ -37,7 +37,10 @@ fn lock_refuses_second_writer() {
     }
 
     // Readers take no lock: `status` answers while the writer holds the store.
-    assert_eq!(common::paths(&env.status()["dirty"]), common::set(&["slow"]));
+    assert_eq!(
+        common::paths(&env.status()["dirty"]),
+        common::set(&["slow"])
+    );
 
     let out = env.dag(&["run", &g, "--no-wait", "-q"]).output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
