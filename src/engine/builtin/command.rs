@@ -37,6 +37,20 @@ fn outputs_of(params: &Params) -> Vec<String> {
     }
 }
 
+/// SIGKILLs the process group `pgid` (the command and its children); without a libc
+/// binding, through the system's `kill`.
+fn kill_group(pgid: u32) {
+    #[cfg(unix)]
+    let _ = Proc::new("kill")
+        .args(["-KILL", "--", &format!("-{pgid}")])
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status();
+    #[cfg(not(unix))]
+    let _ = pgid;
+}
+
 /// Last `n` lines of a log.
 pub fn tail(log: &[u8], n: usize) -> String {
     let text = String::from_utf8_lossy(log);
@@ -181,6 +195,10 @@ impl Stage for Command {
             Some(ParamValue::Float(t)) => Some(Duration::from_secs_f64(*t)),
             _ => None,
         };
+        // Its own process group, so that a timeout or an interrupt kills everything the
+        // command started, not only the shell running it.
+        #[cfg(unix)]
+        std::os::unix::process::CommandExt::process_group(&mut cmd, 0);
         let started = Instant::now();
         let mut child = cmd.spawn().map_err(|e| io("cannot start the command", e))?;
         let mut wait = Duration::from_micros(200);
@@ -196,6 +214,7 @@ impl Stage for Command {
                 None
             };
             if let Some(why) = kill_reason {
+                kill_group(child.id());
                 let _ = child.kill();
                 let _ = child.wait();
                 let log = std::fs::read(&log_path).unwrap_or_default();
