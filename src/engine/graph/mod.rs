@@ -629,33 +629,41 @@ fn sorted(by_path: &HashMap<String, NodeId>) -> Vec<(&str, NodeId)> {
     v
 }
 
-/// Walks a strongly connected component along its edges to print the cycle in order.
+/// A true cycle inside a strongly connected component, in edge order: the shortest one
+/// through its first-declared node (an SCC may hold several loops; each printed arrow is an
+/// edge, so the user can break this one and rerun for the next).
 fn order_cycle(ids: &[NodeId], nodes: &[Node]) -> Vec<NodeId> {
-    let in_scc = |x: NodeId| ids.contains(&x);
-    // consumers of x within the SCC
-    let next = |x: NodeId| -> Option<NodeId> {
-        ids.iter().copied().find(|&c| {
+    let start = ids[0];
+    // consumers of x within the SCC, in declaration order
+    let consumers = |x: NodeId| {
+        ids.iter().copied().filter(move |&c| {
             nodes[c]
                 .inputs
                 .iter()
                 .any(|b| b.sources.iter().any(|s| s.0 == x))
         })
     };
-    let mut out = vec![ids[0]];
-    let mut cur = ids[0];
-    while let Some(n) = next(cur) {
-        if !in_scc(n) || out.contains(&n) {
-            break;
+    let mut parent: HashMap<NodeId, NodeId> = HashMap::new();
+    let mut queue = std::collections::VecDeque::from([start]);
+    while let Some(x) = queue.pop_front() {
+        for c in consumers(x) {
+            if c == start {
+                let mut path = vec![x];
+                let mut cur = x;
+                while cur != start {
+                    cur = parent[&cur];
+                    path.push(cur);
+                }
+                path.reverse();
+                return path;
+            }
+            if let std::collections::hash_map::Entry::Vacant(e) = parent.entry(c) {
+                e.insert(x);
+                queue.push_back(c);
+            }
         }
-        out.push(n);
-        cur = n;
     }
-    for &i in ids {
-        if !out.contains(&i) {
-            out.push(i);
-        }
-    }
-    out
+    ids.to_vec() // not reached: every node of an SCC lies on a cycle
 }
 
 fn expand_list(l: &ListDecl) -> Result<Vec<toml::Value>, String> {
