@@ -295,3 +295,42 @@ fn wrong_artifact_type() {
         "{e}"
     );
 }
+
+#[test]
+fn cycle_message_follows_real_edges_when_loops_share_nodes() {
+    // a <-> b, and b -> d -> c -> b: one strongly connected component holding two loops.
+    let e = refused(
+        r#"[[node]]
+path = "a"
+stage = "fold"
+inputs = { in = "b" }
+
+[[node]]
+path = "b"
+stage = "fold"
+inputs = { in = ["a", "c"] }
+
+[[node]]
+path = "c"
+stage = "fold"
+inputs = { in = "d" }
+
+[[node]]
+path = "d"
+stage = "fold"
+inputs = { in = "b" }
+"#,
+    );
+    assert_eq!(
+        e,
+        "dag: error: graph.toml:1: cycle through 2 nodes: a -> b -> a"
+    );
+    // Breaking it reveals the other loop, again along real edges.
+    let e = refused(
+        "[[node]]\npath = \"b\"\nstage = \"fold\"\ninputs = { in = \"c\" }\n\n[[node]]\npath = \"c\"\nstage = \"fold\"\ninputs = { in = \"d\" }\n\n[[node]]\npath = \"d\"\nstage = \"fold\"\ninputs = { in = \"b\" }\n",
+    );
+    assert_eq!(
+        e,
+        "dag: error: graph.toml:1: cycle through 3 nodes: b -> d -> c -> b"
+    );
+}
