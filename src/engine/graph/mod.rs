@@ -124,6 +124,26 @@ impl Graph {
             )
         })?;
 
+        // `[defaults.<stage>]` must name a stage kind (a typo would silently do nothing).
+        for (stage_name, defs) in &gf.defaults {
+            if registry.get(stage_name).is_none() {
+                let line = defs
+                    .values()
+                    .map(|v| line_of(src, v.span().start))
+                    .min()
+                    .unwrap_or(0);
+                return Err(err(
+                    line,
+                    None,
+                    None,
+                    GraphErrorKind::UnknownStage {
+                        stage: stage_name.clone(),
+                        known: registry.names().map(str::to_string).collect(),
+                    },
+                ));
+            }
+        }
+
         // Named lists.
         let mut vars: BTreeMap<String, Vec<toml::Value>> = BTreeMap::new();
         for (name, decl) in &gf.vars {
