@@ -334,3 +334,13 @@ inputs = { in = "b" }
         "dag: error: graph.toml:1: cycle through 3 nodes: b -> d -> c -> b"
     );
 }
+
+#[test]
+fn defaults_for_an_unknown_stage_kind() {
+    // The line is that of the table's first entry.
+    let e = refused("[defaults.flod]\nsalt = 5\n\n[[node]]\npath = \"a\"\nstage = \"fold\"\n");
+    assert_eq!(
+        e,
+        "dag: error: graph.toml:2: unknown stage kind `flod` (known: command, fold, text)"
+    );
+}
