@@ -30,8 +30,9 @@ fn interrupted_run_keeps_finished_nodes_and_exits_130() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    // Mid-way through the second pair of nodes.
-    std::thread::sleep(Duration::from_millis(450));
+    // Once the first pair is done, while the second pair runs.
+    common::wait_for_first_record(&env);
+    std::thread::sleep(Duration::from_millis(100));
     let kill = std::process::Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status()

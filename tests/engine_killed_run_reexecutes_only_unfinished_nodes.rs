@@ -25,7 +25,9 @@ fn killed_run_reexecutes_only_unfinished_nodes() {
         .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(1000));
+    // A few nodes in: after the first is recorded (so startup time does not matter).
+    common::wait_for_first_record(&env);
+    std::thread::sleep(Duration::from_millis(400));
     child.kill().unwrap(); // SIGKILL
     let status = child.wait().unwrap();
     assert!(!status.success(), "the run finished before it was killed");

@@ -132,3 +132,20 @@ pub fn flip_byte(file: &Path, at: usize) {
     b[at] ^= 0x01;
     std::fs::write(file, b).expect("write flipped");
 }
+
+/// Waits (up to 20 s) until the store's `actions.log` holds at least one record, i.e. a
+/// spawned run has finished its first node.
+pub fn wait_for_first_record(env: &Env) {
+    let t0 = std::time::Instant::now();
+    while std::fs::metadata(env.actions_log())
+        .map(|m| m.len())
+        .unwrap_or(0)
+        == 0
+    {
+        assert!(
+            t0.elapsed() < std::time::Duration::from_secs(20),
+            "the run never recorded a node"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+}
