@@ -91,10 +91,9 @@ impl dag::engine::Stage for Stubborn {
         _: &dag::engine::Inputs,
     ) -> Result<dag::engine::Outputs, dag::engine::StageError> {
         std::thread::sleep(Duration::from_millis(200));
-        Ok(dag::engine::Outputs {
-            payloads: vec![ctx.node.as_bytes().to_vec()],
-            log: None,
-        })
+        Ok(dag::engine::Outputs::new(vec![
+            ctx.node.as_bytes().to_vec(),
+        ]))
     }
 }
 

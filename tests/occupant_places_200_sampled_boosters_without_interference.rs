@@ -7,8 +7,8 @@
 //! generated seats more upright than any seed.
 use dag::booster::{BenchSettings, BoosterError, BoosterSettings, build, build_bench};
 use dag::occupant::position::Step;
-use dag::occupant::surfaces::SurfaceId;
 use dag::occupant::seeds::catalog;
+use dag::occupant::surfaces::SurfaceId;
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, position};
 use dag::stages::booster::spec_of;
 use dag::stages::occupant::seat_geometry;
@@ -16,9 +16,19 @@ use dag::study::{ParamSpace, RuleSettings, SamplerSettings, sample_designs};
 
 #[test]
 fn two_hundred_sampled_designs_are_placed_cleanly() {
-    let settings = SamplerSettings { seed: 7, iterations: 4_000, ..SamplerSettings::default() };
-    let (_, designs) =
-        sample_designs(&ParamSpace::default(), &RuleSettings::default(), &settings, 200, &[]).unwrap();
+    let settings = SamplerSettings {
+        seed: 7,
+        iterations: 4_000,
+        ..SamplerSettings::default()
+    };
+    let (_, designs) = sample_designs(
+        &ParamSpace::default(),
+        &RuleSettings::default(),
+        &settings,
+        200,
+        &[],
+    )
+    .unwrap();
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let occ = OccupantSettings::default();
     let model = OccupantModel::build(&occ).unwrap();
@@ -46,7 +56,14 @@ fn two_hundred_sampled_designs_are_placed_cleanly() {
         };
         placed += 1;
         for g in &p.gaps {
-            assert!(g.gap_mm >= 0.0, "design {}: {:?} interferes with {:?} ({} mm)", d.index, g.segment, g.surface, g.gap_mm);
+            assert!(
+                g.gap_mm >= 0.0,
+                "design {}: {:?} interferes with {:?} ({} mm)",
+                d.index,
+                g.segment,
+                g.surface,
+                g.gap_mm
+            );
         }
         assert!(
             (p.psis_gap_mm - d.posture.psis_gap_mm()).abs() <= 1.0,
@@ -58,18 +75,36 @@ fn two_hundred_sampled_designs_are_placed_cleanly() {
         let cushion = p
             .gaps
             .iter()
-            .filter(|g| matches!(g.surface, SurfaceId::BoosterCushion1 | SurfaceId::BoosterCushion2))
+            .filter(|g| {
+                matches!(
+                    g.surface,
+                    SurfaceId::BoosterCushion1 | SurfaceId::BoosterCushion2
+                )
+            })
             .map(|g| g.gap_mm)
             .fold(f64::MAX, f64::min);
-        assert!(cushion >= 2.0 - 1e-2, "design {}: {cushion} mm above the cushion", d.index);
-        rotated += p.steps_acted.iter().any(|s| matches!(s, Step::RotateModel { .. })) as usize;
-        raised_for_legs += p.steps_acted.iter().any(|s| matches!(s, Step::RaiseForLegs { .. })) as usize;
+        assert!(
+            cushion >= 2.0 - 1e-2,
+            "design {}: {cushion} mm above the cushion",
+            d.index
+        );
+        rotated += p
+            .steps_acted
+            .iter()
+            .any(|s| matches!(s, Step::RotateModel { .. })) as usize;
+        raised_for_legs += p
+            .steps_acted
+            .iter()
+            .any(|s| matches!(s, Step::RaiseForLegs { .. })) as usize;
     }
     eprintln!(
         "placed {placed}, booster rejected {booster_rejected}, positioning rejected {}, step 2b {rotated}, step 5b {raised_for_legs}",
         position_rejected.len()
     );
-    assert!(position_rejected.is_empty(), "positioning failed: {position_rejected:#?}");
+    assert!(
+        position_rejected.is_empty(),
+        "positioning failed: {position_rejected:#?}"
+    );
     assert!(placed >= 100, "only {placed} of 200 designs placed");
     assert!(raised_for_legs > 0, "step 5b never acted");
 }

@@ -249,7 +249,10 @@ impl Stage for DesignStage {
         vec![InputSpec::one("sample", DESIGN)]
     }
     fn outputs(&self, _: &Params) -> Vec<OutputSpec> {
-        vec![OutputSpec::new("design", DESIGN), OutputSpec::new("spec", BOOSTER_SPEC)]
+        vec![
+            OutputSpec::new("design", DESIGN),
+            OutputSpec::new("spec", BOOSTER_SPEC),
+        ]
     }
     fn check(&self, params: &Params) -> Result<(), ParamError> {
         for k in params.0.keys() {
