@@ -84,12 +84,23 @@ fn self_loop_is_a_cycle() {
     );
 }
 
+/// The stage kinds the binary knows, as the error lists them.
+fn known_stages() -> String {
+    dag::stages::registry()
+        .names()
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 #[test]
 fn unknown_stage_kind() {
     let e = refused("[[node]]\npath = \"a\"\nstage = \"nope\"\n");
     assert_eq!(
         e,
-        "dag: error: graph.toml:3: node a: unknown stage kind `nope` (known: command, fold, text)"
+        format!(
+            "dag: error: graph.toml:3: node a: unknown stage kind `nope` (known: {})",
+            known_stages()
+        )
     );
 }
 
@@ -338,6 +349,9 @@ fn defaults_for_an_unknown_stage_kind() {
     let e = refused("[defaults.flod]\nsalt = 5\n\n[[node]]\npath = \"a\"\nstage = \"fold\"\n");
     assert_eq!(
         e,
-        "dag: error: graph.toml:2: unknown stage kind `flod` (known: command, fold, text)"
+        format!(
+            "dag: error: graph.toml:2: unknown stage kind `flod` (known: {})",
+            known_stages()
+        )
     );
 }
