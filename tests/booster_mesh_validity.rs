@@ -1,7 +1,7 @@
 //! Over 200 generated designs: every hexahedron has a positive Jacobian at all 8 corners, edges
 //! respect the 4 mm minimum (and the stated upper bound), ids are unique and part counts are
 //! 6 (full) / 3 (backless). On every 10th design (20, to keep debug test time in budget) also:
-//! >= 3 elements through every cushion and seatback depth (counted by walking the hex
+//! at least 3 elements through every cushion and seatback depth (counted by walking the hex
 //! topology), each solid part's boundary is a closed, consistently oriented watertight
 //! surface, every shell is an outward boundary face of its solid.
 

@@ -70,10 +70,10 @@ impl FoamLaw {
             value,
             reason: reason.into(),
         };
-        if !(self.density_kg_mm3 > 0.0) {
+        if self.density_kg_mm3.is_nan() || self.density_kg_mm3 <= 0.0 {
             return Err(bad(self.density_kg_mm3, "density_kg_mm3 must be > 0"));
         }
-        if !(self.youngs_modulus_gpa > 0.0) {
+        if self.youngs_modulus_gpa.is_nan() || self.youngs_modulus_gpa <= 0.0 {
             return Err(bad(
                 self.youngs_modulus_gpa,
                 "youngs_modulus_gpa must be > 0",
@@ -85,7 +85,7 @@ impl FoamLaw {
                 "hysteresis_unloading must be in (0, 1]",
             ));
         }
-        if !(self.shape_factor > 0.0) {
+        if self.shape_factor.is_nan() || self.shape_factor <= 0.0 {
             return Err(bad(self.shape_factor, "shape_factor must be > 0"));
         }
         if self.loading_curve.len() < 2 || self.loading_curve[0] != [0.0, 0.0] {
@@ -269,7 +269,7 @@ impl BenchSettings {
                 });
             }
         }
-        if !(self.element_size_mm >= 1.0) {
+        if self.element_size_mm.is_nan() || self.element_size_mm < 1.0 {
             return Err(SettingsError {
                 field: "element_size_mm",
                 value: self.element_size_mm,

@@ -101,6 +101,7 @@ pub enum Side {
 /// Appends the extrusion of `grid` between lateral coordinates `y0_mm` < `y1_mm` (nk layers)
 /// to `mesh` as solids of `part_id`, with node ids from `next_node` and solid ids from
 /// `next_solid` (both advanced). Every hex gets a positive orientation.
+#[allow(clippy::too_many_arguments)]
 pub fn extrude(
     mesh: &mut Mesh,
     grid: &Grid2,

@@ -40,13 +40,10 @@ pub struct Frame {
 impl Frame {
     /// Global coordinates of a point given in this frame, mm.
     pub fn to_global(&self, local_mm: [f64; 3]) -> [f64; 3] {
-        let mut g = self.origin_mm;
-        for d in 0..3 {
-            g[d] += self.x_axis[d] * local_mm[0]
-                + self.y_axis[d] * local_mm[1]
-                + self.z_axis[d] * local_mm[2];
-        }
-        g
+        let [x, y, z] = local_mm;
+        std::array::from_fn(|d| {
+            self.origin_mm[d] + self.x_axis[d] * x + self.y_axis[d] * y + self.z_axis[d] * z
+        })
     }
 
     /// A frame with origin `o` (sagittal), x along `x` (sagittal unit) and z the in-plane
