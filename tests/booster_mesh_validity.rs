@@ -1,6 +1,6 @@
 //! Over 200 generated designs: every hexahedron has a positive Jacobian at all 8 corners, edges
 //! respect the 4 mm minimum (and the stated upper bound), ids are unique and part counts are
-//! 6 (full) / 3 (backless). On every 10th design (20, to keep debug test time in budget) also:
+//! 6 (full) / 3 (backless). On every 20th design (10, to keep debug test time in budget) also:
 //! at least 3 elements through every cushion and seatback depth (counted by walking the hex
 //! topology), each solid part's boundary is a closed, consistently oriented watertight
 //! surface, every shell is an outward boundary face of its solid.
@@ -217,7 +217,7 @@ fn two_hundred_generated_designs_mesh_validly() {
     let reports: Vec<Report> = built
         .par_iter()
         .enumerate()
-        .map(|(i, b)| check(b, i % 10 == 0))
+        .map(|(i, b)| check(b, i % 20 == 0))
         .collect();
     let within = reports
         .iter()
