@@ -213,7 +213,7 @@ fn two_hundred_generated_designs_mesh_validly() {
             .iter()
             .any(|b| b.spec.booster_type == BoosterType::Backless)
     );
-    // Geometry checks on all 200; the (debug-build expensive) topology checks on every 5th.
+    // Geometry checks on all 200; the (debug-build expensive) topology checks on every 20th.
     let reports: Vec<Report> = built
         .par_iter()
         .enumerate()
