@@ -38,7 +38,10 @@ pub struct KeyInputs<'a> {
 
 /// Computes a node key per the table in the module docs.
 pub fn node_key(k: &KeyInputs<'_>) -> Digest {
-    let mut h = blake3::Hasher::new_derive_key(KEY_CONTEXT);
+    // The derive-key hasher for KEY_CONTEXT, built once (it hashes the context string).
+    static BASE: std::sync::LazyLock<blake3::Hasher> =
+        std::sync::LazyLock::new(|| blake3::Hasher::new_derive_key(KEY_CONTEXT));
+    let mut h = BASE.clone();
     h.update(&KEY_VERSION.to_le_bytes());
     put_str(&mut h, k.stage);
     h.update(&k.stage_version.to_le_bytes());

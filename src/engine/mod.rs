@@ -9,6 +9,7 @@ pub mod codec;
 pub mod digest;
 pub mod dirty;
 pub mod exec;
+pub mod fasthash;
 pub mod graph;
 pub mod key;
 pub mod params;

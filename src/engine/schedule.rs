@@ -88,24 +88,24 @@ impl RunReport {
     }
 }
 
-/// Key of node `i` given its producers' output refs.
-fn key_of(graph: &Graph, outs: &[Option<Box<[OutRef]>>], i: NodeId) -> (Digest, Vec<Vec<Digest>>) {
+/// Key of node `i` given its producers' output refs, with its inputs' digests (by input).
+fn key_of<'g>(
+    graph: &'g Graph,
+    outs: &[Option<Box<[OutRef]>>],
+    i: NodeId,
+) -> (Digest, Vec<(&'g str, Vec<Digest>)>) {
     let n = &graph.nodes[i];
-    let digests: Vec<Vec<Digest>> = n
-        .inputs
-        .iter()
-        .map(|b| {
-            b.sources
-                .iter()
-                .map(|&(p, o)| outs[p].as_ref().expect("producer resolved")[o].digest)
-                .collect()
-        })
-        .collect();
     let named: Vec<(&str, Vec<Digest>)> = n
         .inputs
         .iter()
-        .zip(&digests)
-        .map(|(b, d)| (b.name.as_str(), d.clone()))
+        .map(|b| {
+            let d = b
+                .sources
+                .iter()
+                .map(|&(p, o)| outs[p].as_ref().expect("producer resolved")[o].digest)
+                .collect();
+            (b.name.as_str(), d)
+        })
         .collect();
     let key = node_key(&KeyInputs {
         stage: n.stage.name(),
@@ -113,7 +113,7 @@ fn key_of(graph: &Graph, outs: &[Option<Box<[OutRef]>>], i: NodeId) -> (Digest, 
         params_bytes: &n.params_bytes,
         inputs: &named,
     });
-    (key, digests)
+    (key, named)
 }
 
 /// Why node `i` with `key` is dirty, compared with the last record for its path.
@@ -205,14 +205,17 @@ pub fn run(
         .nodes
         .iter()
         .map(|nd| {
-            let mut ps: Vec<NodeId> = nd
-                .inputs
-                .iter()
-                .flat_map(|b| b.sources.iter().map(|s| s.0))
-                .collect();
-            ps.sort_unstable();
-            ps.dedup();
-            ps.len() as u32
+            let mut srcs = nd.inputs.iter().flat_map(|b| b.sources.iter().map(|s| s.0));
+            match (srcs.next(), srcs.next()) {
+                (None, _) => 0,
+                (Some(_), None) => 1,
+                (Some(a), Some(b)) => {
+                    let mut ps: Vec<NodeId> = [a, b].into_iter().chain(srcs).collect();
+                    ps.sort_unstable();
+                    ps.dedup();
+                    ps.len() as u32
+                }
+            }
         })
         .collect();
     let mut outs: Vec<Option<Box<[OutRef]>>> = vec![None; n];
@@ -228,14 +231,15 @@ pub fn run(
     let Store { blobs, actions, .. } = store;
     let blobs = &*blobs;
     std::thread::scope(|scope| {
-        let pool = Pool::spawn(scope, opts.jobs, graph, blobs, &scratch, cancel);
+        // Workers start with the first dirty node: a no-op rerun spawns no threads.
+        let mut pool: Option<Pool> = None;
         loop {
             // Resolve everything that is ready: hits inline, misses to the pool.
             while let Some(i) = ready.pop_front() {
                 if cancel.load(Ordering::Relaxed) {
                     break;
                 }
-                let (key, digests) = key_of(graph, &outs, i);
+                let (key, named) = key_of(graph, &outs, i);
                 let force = forced(graph, i, &opts.force);
                 let corrupt = corrupt_reason.remove(&i);
                 if !force
@@ -263,6 +267,7 @@ pub fn run(
                 } else if let Some(detail) = corrupt {
                     vec![DirtyReason::CacheCorrupt { detail }]
                 } else {
+                    let digests: Vec<Vec<Digest>> = named.into_iter().map(|(_, d)| d).collect();
                     dirty_reasons(graph, actions, i, &key, &digests)
                 };
                 // Inputs: inline payloads now (the log is ours), blob files on the worker.
@@ -300,6 +305,9 @@ pub fn run(
                 }
                 obs.started(&graph.nodes[i].path, &why);
                 running += 1;
+                let pool = pool.get_or_insert_with(|| {
+                    Pool::spawn(scope, opts.jobs, graph, blobs, &scratch, cancel)
+                });
                 let _ = pool.jobs.send(Job {
                     node: i,
                     key,
@@ -310,7 +318,9 @@ pub fn run(
             if running == 0 {
                 break;
             }
-            let Ok(res) = pool.results.recv() else { break };
+            let Some(Ok(res)) = pool.as_ref().map(|p| p.results.recv()) else {
+                break;
+            };
             running -= 1;
             match res {
                 JobResult::Done {
@@ -456,9 +466,13 @@ pub fn run(
         not_run: Vec::new(),
     };
     for (i, o) in outcomes.iter().enumerate() {
+        if let Outcome::Cached = o {
+            record.cached += 1;
+            continue;
+        }
         let path = graph.nodes[i].path.clone();
         match o {
-            Outcome::Cached => record.cached += 1,
+            Outcome::Cached => {}
             Outcome::Executed { why, duration_ms } => record.executed.push(ExecutedNode {
                 path,
                 why: why.iter().map(|w| w.to_string()).collect(),

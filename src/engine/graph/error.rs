@@ -140,3 +140,23 @@ pub fn line_of(src: &str, offset: usize) -> usize {
         .count()
         + 1
 }
+
+/// Newline offsets of a source text: [`line_of`] in O(log n), for per-instance lookups.
+pub struct LineIndex(Vec<usize>);
+
+impl LineIndex {
+    pub fn new(src: &str) -> LineIndex {
+        LineIndex(
+            src.bytes()
+                .enumerate()
+                .filter(|&(_, b)| b == b'\n')
+                .map(|(i, _)| i)
+                .collect(),
+        )
+    }
+
+    /// 1-based line of a byte offset (same as [`line_of`]).
+    pub fn of(&self, offset: usize) -> usize {
+        self.0.partition_point(|&nl| nl < offset) + 1
+    }
+}

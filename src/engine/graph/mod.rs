@@ -36,14 +36,14 @@ pub mod template;
 
 use super::params::{ParamValue, Params};
 use super::stage::{ANY, OutputSpec, Registry, Stage};
-use error::line_of;
+use error::LineIndex;
 pub use error::{GraphError, GraphErrorKind};
 use file::{ForDecl, GraphFile, InputDecl, ListDecl};
 use petgraph::graph::{DiGraph, NodeIndex};
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use template::{Binding, glob_match, interpolate, interpolate_value};
+use template::{Binding, glob_match, interpolate, interpolate_param};
 
 /// Index of a node in [`Graph::nodes`].
 pub type NodeId = usize;
@@ -85,11 +85,34 @@ pub struct Graph {
 struct Raw {
     path: String,
     stage: Arc<dyn Stage>,
-    params: BTreeMap<String, toml::Value>,
-    /// Param name -> line, for errors.
-    param_lines: BTreeMap<String, usize>,
-    inputs: Vec<(String, InputDecl, usize)>,
+    params: Params,
+    /// Index of the `[[node]]` declaration in [`Decl`]s.
+    decl: usize,
+    /// Params set by `[[override]]`s, with their lines (later entries win), for errors.
+    override_lines: Vec<(String, usize)>,
+    /// Interpolated input references, parallel to the declaration's `input_names`.
+    inputs: Vec<InputDecl>,
     line: usize,
+}
+
+/// What all instances of one `[[node]]` declaration share (kept once, not per node).
+struct Decl {
+    /// Param name -> line (defaults and the node's own params), for errors.
+    param_lines: BTreeMap<String, usize>,
+    input_names: Vec<String>,
+    input_lines: Vec<usize>,
+}
+
+impl Raw {
+    /// Line on which param `name` was set for this node.
+    fn param_line(&self, decls: &[Decl], name: &str) -> Option<usize> {
+        self.override_lines
+            .iter()
+            .rev()
+            .find(|(k, _)| k == name)
+            .map(|(_, l)| *l)
+            .or_else(|| decls[self.decl].param_lines.get(name).copied())
+    }
 }
 
 impl Graph {
@@ -114,6 +137,8 @@ impl Graph {
             param: param.map(str::to_string),
             kind,
         };
+        let lines = LineIndex::new(src);
+        let line_of = |_: &str, offset: usize| lines.of(offset);
         let gf: GraphFile = toml::from_str(src).map_err(|e| {
             let line = e.span().map(|s| line_of(src, s.start)).unwrap_or(0);
             err(
@@ -141,6 +166,7 @@ impl Graph {
 
         // Expand templates.
         let mut raws: Vec<Raw> = Vec::new();
+        let mut decls: Vec<Decl> = Vec::with_capacity(gf.node.len());
         for decl in &gf.node {
             let line = line_of(src, decl.span().start);
             let d = decl.get_ref();
@@ -189,16 +215,27 @@ impl Graph {
                     })
                     .collect::<Result<_, _>>()?,
             };
-            let mut defaults: BTreeMap<String, (toml::Value, usize)> = BTreeMap::new();
-            if let Some(defs) = gf.defaults.get(stage_name) {
-                for (k, v) in defs {
-                    defaults.insert(
-                        k.clone(),
-                        (v.get_ref().clone(), line_of(src, v.span().start)),
-                    );
-                }
+            let mut param_lines: BTreeMap<String, usize> = BTreeMap::new();
+            let defaults = gf.defaults.get(stage_name);
+            for (k, v) in defaults.into_iter().flatten() {
+                param_lines.insert(k.clone(), line_of(src, v.span().start));
             }
-            for binding in cross_product(&lists) {
+            for (k, v) in &d.params {
+                param_lines.insert(k.clone(), line_of(src, v.span().start));
+            }
+            let decl_index = decls.len();
+            decls.push(Decl {
+                param_lines,
+                input_names: d.inputs.keys().cloned().collect(),
+                input_lines: d
+                    .inputs
+                    .values()
+                    .map(|v| line_of(src, v.span().start))
+                    .collect(),
+            });
+            let bindings = CrossProduct::new(&lists);
+            raws.reserve(bindings.len());
+            for binding in bindings {
                 let tmpl_err = |e: String| {
                     err(
                         line,
@@ -208,21 +245,21 @@ impl Graph {
                     )
                 };
                 let path = interpolate(d.path.get_ref(), &binding).map_err(tmpl_err)?;
-                let mut params = BTreeMap::new();
-                let mut param_lines = BTreeMap::new();
-                for (k, (v, l)) in &defaults {
-                    params.insert(k.clone(), interpolate_value(v, &binding).map_err(tmpl_err)?);
-                    param_lines.insert(k.clone(), *l);
+                let mut params = Params::default();
+                for (k, v) in defaults.into_iter().flatten() {
+                    params.0.insert(
+                        k.clone(),
+                        interpolate_param(v.get_ref(), &binding).map_err(tmpl_err)?,
+                    );
                 }
                 for (k, v) in &d.params {
-                    params.insert(
+                    params.0.insert(
                         k.clone(),
-                        interpolate_value(v.get_ref(), &binding).map_err(tmpl_err)?,
+                        interpolate_param(v.get_ref(), &binding).map_err(tmpl_err)?,
                     );
-                    param_lines.insert(k.clone(), line_of(src, v.span().start));
                 }
                 let mut inputs = Vec::with_capacity(d.inputs.len());
-                for (k, v) in &d.inputs {
+                for v in d.inputs.values() {
                     let iv = match v.get_ref() {
                         InputDecl::One(s) => {
                             InputDecl::One(interpolate(s, &binding).map_err(tmpl_err)?)
@@ -234,13 +271,14 @@ impl Graph {
                                 .map_err(tmpl_err)?,
                         ),
                     };
-                    inputs.push((k.clone(), iv, line_of(src, v.span().start)));
+                    inputs.push(iv);
                 }
                 raws.push(Raw {
                     path,
                     stage: stage.clone(),
                     params,
-                    param_lines,
+                    decl: decl_index,
+                    override_lines: Vec::new(),
                     inputs,
                     line,
                 });
@@ -289,10 +327,13 @@ impl Graph {
             }
             for i in hits {
                 for (k, v) in &od.params {
-                    raws[i].params.insert(k.clone(), v.get_ref().clone());
                     raws[i]
-                        .param_lines
-                        .insert(k.clone(), line_of(src, v.span().start));
+                        .params
+                        .0
+                        .insert(k.clone(), ParamValue::from_toml(v.get_ref()));
+                    raws[i]
+                        .override_lines
+                        .push((k.clone(), line_of(src, v.span().start)));
                 }
             }
         }
@@ -300,16 +341,11 @@ impl Graph {
 
         // Params and outputs per node, then bind inputs.
         let mut nodes: Vec<Node> = Vec::with_capacity(raws.len());
-        for r in &raws {
-            let params = Params(
-                r.params
-                    .iter()
-                    .map(|(k, v)| (k.clone(), ParamValue::from_toml(v)))
-                    .collect(),
-            );
+        for r in &mut raws {
+            let params = std::mem::take(&mut r.params);
             if let Err(pe) = r.stage.check(&params) {
                 let top = pe.param.split('.').next().unwrap_or("");
-                let line = r.param_lines.get(top).copied().unwrap_or(r.line);
+                let line = r.param_line(&decls, top).unwrap_or(r.line);
                 return Err(err(
                     line,
                     Some(&r.path),
@@ -319,7 +355,7 @@ impl Graph {
             }
             let outputs = r.stage.outputs(&params);
             nodes.push(Node {
-                path: r.path.clone(),
+                path: std::mem::take(&mut r.path),
                 stage: r.stage.clone(),
                 params_bytes: params.canonical_bytes(),
                 params,
@@ -333,46 +369,48 @@ impl Graph {
         for (i, r) in raws.iter().enumerate() {
             let specs = r.stage.inputs(&nodes[i].params);
             let open = r.stage.open_inputs();
+            let decl = &decls[r.decl];
             let mut bound: Vec<BoundInput> = Vec::with_capacity(specs.len().max(r.inputs.len()));
-            for (name, _, l) in &r.inputs {
+            for (name, l) in decl.input_names.iter().zip(&decl.input_lines) {
                 if !open && !specs.iter().any(|s| &s.name == name) {
                     return Err(err(
                         *l,
-                        Some(&r.path),
+                        Some(&nodes[i].path),
                         None,
                         GraphErrorKind::UnknownInput {
-                            input: name.clone(),
+                            input: name.to_string(),
                             declared: specs.iter().map(|s| s.name.clone()).collect(),
                         },
                     ));
                 }
             }
-            let mut order: Vec<(String, String, bool, bool)> = specs
+            let mut order: Vec<(&str, &str, bool, bool)> = specs
                 .iter()
-                .map(|s| (s.name.clone(), s.ty.clone(), s.many, s.optional))
+                .map(|s| (s.name.as_str(), s.ty.as_str(), s.many, s.optional))
                 .collect();
             if open {
-                for (name, _, _) in &r.inputs {
-                    if !order.iter().any(|o| &o.0 == name) {
-                        order.push((name.clone(), ANY.to_string(), true, false));
+                for name in &decl.input_names {
+                    if !order.iter().any(|o| o.0 == name) {
+                        order.push((name.as_str(), ANY, true, false));
                     }
                 }
             }
             for (name, ty, many, optional) in order {
-                let Some((_, decl, l)) = r.inputs.iter().find(|(n, _, _)| *n == name) else {
+                let Some(k) = decl.input_names.iter().position(|n| n == name) else {
                     if optional {
                         continue;
                     }
                     return Err(err(
                         r.line,
-                        Some(&r.path),
+                        Some(&nodes[i].path),
                         None,
                         GraphErrorKind::MissingInput {
-                            input: name,
+                            input: name.to_string(),
                             detail: "not bound in `inputs`".into(),
                         },
                     ));
                 };
+                let (decl, l) = (&r.inputs[k], &decl.input_lines[k]);
                 let refs: Vec<&str> = match decl {
                     InputDecl::One(s) => vec![s.as_str()],
                     InputDecl::Many(v) => v.iter().map(|s| s.as_str()).collect(),
@@ -402,10 +440,10 @@ impl Graph {
                     if producers.is_empty() {
                         return Err(err(
                             *l,
-                            Some(&r.path),
+                            Some(&nodes[i].path),
                             None,
                             GraphErrorKind::MissingInput {
-                                input: name.clone(),
+                                input: name.to_string(),
                                 detail: format!("no node matches `{node_ref}`"),
                             },
                         ));
@@ -416,10 +454,10 @@ impl Graph {
                             Some(o) => outs.iter().position(|s| s.name == o).ok_or_else(|| {
                                 err(
                                     *l,
-                                    Some(&r.path),
+                                    Some(&nodes[i].path),
                                     None,
                                     GraphErrorKind::MissingInput {
-                                        input: name.clone(),
+                                        input: name.to_string(),
                                         detail: format!(
                                             "{} has no output `{o}` (outputs: {})",
                                             nodes[p].path,
@@ -435,10 +473,10 @@ impl Graph {
                             None => {
                                 return Err(err(
                                     *l,
-                                    Some(&r.path),
+                                    Some(&nodes[i].path),
                                     None,
                                     GraphErrorKind::MissingInput {
-                                        input: name.clone(),
+                                        input: name.to_string(),
                                         detail: format!(
                                             "{} has {} outputs; name one as `{}:<output>` ({})",
                                             nodes[p].path,
@@ -454,14 +492,14 @@ impl Graph {
                             }
                         };
                         let found = &outs[oi].ty;
-                        if ty != ANY && *found != ty {
+                        if ty != ANY && found != ty {
                             return Err(err(
                                 *l,
-                                Some(&r.path),
+                                Some(&nodes[i].path),
                                 None,
                                 GraphErrorKind::WrongType {
-                                    input: name.clone(),
-                                    expected: ty.clone(),
+                                    input: name.to_string(),
+                                    expected: ty.to_string(),
                                     found: found.clone(),
                                     producer: format!("{}:{}", nodes[p].path, outs[oi].name),
                                 },
@@ -473,10 +511,10 @@ impl Graph {
                 if !many && sources.len() != 1 {
                     return Err(err(
                         *l,
-                        Some(&r.path),
+                        Some(&nodes[i].path),
                         None,
                         GraphErrorKind::MissingInput {
-                            input: name.clone(),
+                            input: name.to_string(),
                             detail: format!(
                                 "takes exactly one artifact, bound to {}",
                                 sources.len()
@@ -484,7 +522,10 @@ impl Graph {
                         },
                     ));
                 }
-                bound.push(BoundInput { name, sources });
+                bound.push(BoundInput {
+                    name: name.to_string(),
+                    sources,
+                });
             }
             nodes[i].inputs = bound;
         }
@@ -522,26 +563,41 @@ impl Graph {
                 ));
             }
         };
-        Ok(Graph::reorder(path, gf.graph, nodes, order))
+        Ok(Graph::reorder(path, gf.graph, nodes, by_path, order))
     }
 
     /// Renumbers nodes into topological order and builds the dependant lists.
-    fn reorder(path: &Path, meta: file::GraphMeta, nodes: Vec<Node>, order: Vec<NodeId>) -> Graph {
-        let mut new_id = vec![0usize; nodes.len()];
-        for (new, &old) in order.iter().enumerate() {
-            new_id[old] = new;
-        }
-        let mut slots: Vec<Option<Node>> = nodes.into_iter().map(Some).collect();
-        let mut out: Vec<Node> = Vec::with_capacity(slots.len());
-        for &old in &order {
-            let mut n = slots[old].take().expect("each node once");
-            for b in &mut n.inputs {
-                for s in &mut b.sources {
-                    s.0 = new_id[s.0];
-                }
+    fn reorder(
+        path: &Path,
+        meta: file::GraphMeta,
+        nodes: Vec<Node>,
+        mut by_path: HashMap<String, NodeId>,
+        order: Vec<NodeId>,
+    ) -> Graph {
+        // Declaration order is usually topological already: then nothing moves.
+        let out: Vec<Node> = if order.iter().enumerate().all(|(new, &old)| new == old) {
+            nodes
+        } else {
+            let mut new_id = vec![0usize; nodes.len()];
+            for (new, &old) in order.iter().enumerate() {
+                new_id[old] = new;
             }
-            out.push(n);
-        }
+            let mut slots: Vec<Option<Node>> = nodes.into_iter().map(Some).collect();
+            let mut out: Vec<Node> = Vec::with_capacity(slots.len());
+            for &old in &order {
+                let mut n = slots[old].take().expect("each node once");
+                for b in &mut n.inputs {
+                    for s in &mut b.sources {
+                        s.0 = new_id[s.0];
+                    }
+                }
+                out.push(n);
+            }
+            for v in by_path.values_mut() {
+                *v = new_id[*v];
+            }
+            out
+        };
         let mut dependants = vec![Vec::new(); out.len()];
         for (i, n) in out.iter().enumerate() {
             for b in &n.inputs {
@@ -556,11 +612,6 @@ impl Graph {
             d.sort_unstable();
             d.dedup();
         }
-        let by_path = out
-            .iter()
-            .enumerate()
-            .map(|(i, n)| (n.path.clone(), i))
-            .collect();
         let gname = meta.name.unwrap_or_else(|| {
             path.file_stem()
                 .map(|s| s.to_string_lossy().to_string())
@@ -670,19 +721,44 @@ fn expand_list(l: &ListDecl) -> Result<Vec<toml::Value>, String> {
     }
 }
 
-/// All combinations of the lists, first list outermost.
-fn cross_product(lists: &[(String, Vec<toml::Value>)]) -> Vec<Binding> {
-    let mut out = vec![Binding::new()];
-    for (name, values) in lists {
-        let mut next = Vec::with_capacity(out.len() * values.len());
-        for b in &out {
-            for v in values {
-                let mut nb = b.clone();
-                nb.insert(name.clone(), v.clone());
-                next.push(nb);
-            }
+/// All combinations of the lists, first list outermost, made one at a time (a study of
+/// 100,000 designs never holds 100,000 bindings).
+struct CrossProduct<'a> {
+    lists: &'a [(String, Vec<toml::Value>)],
+    next: usize,
+    total: usize,
+}
+
+impl<'a> CrossProduct<'a> {
+    fn new(lists: &'a [(String, Vec<toml::Value>)]) -> Self {
+        let total = lists.iter().map(|(_, v)| v.len()).product();
+        CrossProduct {
+            lists,
+            next: 0,
+            total,
         }
-        out = next;
     }
-    out
+
+    fn len(&self) -> usize {
+        self.total - self.next
+    }
+}
+
+impl Iterator for CrossProduct<'_> {
+    type Item = Binding;
+
+    fn next(&mut self) -> Option<Binding> {
+        if self.next >= self.total {
+            return None;
+        }
+        // Mixed-radix digits of `next`, last list fastest.
+        let mut rest = self.next;
+        let mut b = Binding::new();
+        for (name, values) in self.lists.iter().rev() {
+            b.insert(name.clone(), values[rest % values.len()].clone());
+            rest /= values.len();
+        }
+        self.next += 1;
+        Some(b)
+    }
 }

@@ -1,6 +1,7 @@
 //! Template placeholders: `{name}` and `{name:04}` (zero-padded to width 4) in node paths,
 //! input references and string params; `{{` and `}}` are literal braces. A string param that
 //! is exactly one placeholder takes the variable's own type (`"{d}"` becomes the integer d).
+use crate::engine::params::ParamValue;
 use std::collections::BTreeMap;
 
 /// One fan-out instance: variable name -> value.
@@ -103,6 +104,27 @@ pub fn interpolate_value(v: &toml::Value, b: &Binding) -> Result<toml::Value, St
     })
 }
 
+/// [`interpolate_value`] straight into a [`ParamValue`] (no intermediate TOML value).
+pub fn interpolate_param(v: &toml::Value, b: &Binding) -> Result<ParamValue, String> {
+    Ok(match v {
+        toml::Value::String(s) => match lone_placeholder(s).and_then(|name| b.get(name)) {
+            Some(val) => ParamValue::from_toml(val),
+            None => ParamValue::Str(interpolate(s, b)?),
+        },
+        toml::Value::Array(a) => ParamValue::List(
+            a.iter()
+                .map(|x| interpolate_param(x, b))
+                .collect::<Result<_, _>>()?,
+        ),
+        toml::Value::Table(t) => ParamValue::Table(
+            t.iter()
+                .map(|(k, x)| Ok((k.clone(), interpolate_param(x, b)?)))
+                .collect::<Result<_, String>>()?,
+        ),
+        other => ParamValue::from_toml(other),
+    })
+}
+
 fn lone_placeholder(s: &str) -> Option<&str> {
     let inner = s.strip_prefix('{')?.strip_suffix('}')?;
     (!inner.is_empty() && !inner.contains(['{', '}', ':'])).then_some(inner)
@@ -154,6 +176,12 @@ mod tests {
         assert_eq!(
             interpolate_value(&toml::Value::String("{d}".into()), &b).unwrap(),
             toml::Value::Integer(7)
+        );
+        let t: toml::Table = toml::from_str("x = ['{d}', 'a{d:03}', { y = '{a}' }]").unwrap();
+        let v = toml::Value::Table(t);
+        assert_eq!(
+            interpolate_param(&v, &b).unwrap(),
+            ParamValue::from_toml(&interpolate_value(&v, &b).unwrap())
         );
         assert!(glob_match("seed-*", "seed-r1-e2"));
         assert!(!glob_match("design-*/booster", "design-0001/x/booster"));

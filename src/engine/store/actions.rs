@@ -14,9 +14,9 @@
 //! existing key). Outputs of at most [`INLINE_MAX`] bytes live inline in the frame and are
 //! verified against their digest when read, like blobs.
 use crate::engine::digest::Digest;
+use crate::engine::fasthash::FastMap;
 use crate::engine::record::ActionRecord;
 use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
 use std::fs::{File, OpenOptions};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
@@ -71,8 +71,10 @@ pub struct Entry {
 pub struct ActionLog {
     path: PathBuf,
     buf: Vec<u8>,
-    index: HashMap<Digest, Entry>,
-    by_path: HashMap<Box<str>, Digest>,
+    index: FastMap<Digest, Entry>,
+    by_path: FastMap<Box<str>, Digest>,
+    /// Frames appended since the last [`ActionLog::sync`].
+    unsynced: bool,
     file: Option<File>,
     /// Human-readable notes about frames skipped while loading.
     pub load_warnings: Vec<String>,
@@ -111,11 +113,14 @@ impl ActionLog {
             Err(e) if e.kind() == io::ErrorKind::NotFound => Vec::new(),
             Err(e) => return Err(e),
         };
+        // Frames are a few hundred bytes: size the maps once instead of rehashing as they grow.
+        let expect = buf.len() / 256;
         let mut log = ActionLog {
             path,
             buf,
-            index: HashMap::new(),
-            by_path: HashMap::new(),
+            index: FastMap::with_capacity_and_hasher(expect, Default::default()),
+            by_path: FastMap::with_capacity_and_hasher(expect, Default::default()),
+            unsynced: false,
             file: None,
             load_warnings: Vec::new(),
         };
@@ -235,6 +240,7 @@ impl ActionLog {
             .as_mut()
             .ok_or_else(|| io::Error::other("action log opened read-only"))?;
         file.write_all(&bytes)?;
+        self.unsynced = true;
         let base = self.buf.len();
         self.buf.extend_from_slice(&bytes);
         self.apply_appended(kind, base + HEADER, body.len());
@@ -285,11 +291,15 @@ impl ActionLog {
         self.append(KIND_ALIAS, &body)
     }
 
-    /// Flushes appended frames to stable storage.
+    /// Flushes appended frames to stable storage (nothing to do when none were appended).
     pub fn sync(&mut self) -> io::Result<()> {
         match &self.file {
-            Some(f) => f.sync_data(),
-            None => Ok(()),
+            Some(f) if self.unsynced => {
+                f.sync_data()?;
+                self.unsynced = false;
+                Ok(())
+            }
+            _ => Ok(()),
         }
     }
 
