@@ -127,8 +127,7 @@ fn noop_rerun(c: &mut Criterion) {
     let mut g = small(c);
     g.bench_function("noop_rerun_7001", |b| {
         b.iter(|| {
-            let graph =
-                Graph::load(Path::new(FOLD_FILE), &dag::stages::registry()).expect("graph");
+            let graph = Graph::load(Path::new(FOLD_FILE), &dag::stages::registry()).expect("graph");
             let mut store = Store::open_writer(dir.path(), false, true).expect("store");
             let rep = run(&graph, &mut store);
             store.put_run(&rep.record).expect("run record");
