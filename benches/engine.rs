@@ -81,6 +81,28 @@ fn peak_rss_mib() -> f64 {
         .map_or(f64::NAN, |kib| kib / 1024.0)
 }
 
+/// CPU time of this process's main thread so far, in ms (/proc/self/schedstat): on a shared
+/// machine it says what a run costs independent of other load.
+fn main_thread_cpu_ms() -> f64 {
+    std::fs::read_to_string("/proc/self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(f64::NAN, |ns| ns / 1e6)
+}
+
+/// Prints the median of per-iteration main-thread CPU times.
+fn print_cpu_median(name: &str, mut v: Vec<f64>) {
+    if v.is_empty() {
+        return;
+    }
+    v.sort_by(f64::total_cmp);
+    println!(
+        "{name}: median main-thread CPU {:.1} ms over {} iterations",
+        v[v.len() / 2],
+        v.len()
+    );
+}
+
 /// Resets VmHWM to the current RSS (Linux: `5` > /proc/self/clear_refs).
 fn reset_peak_rss() {
     let _ = std::fs::write("/proc/self/clear_refs", "5");
@@ -125,17 +147,22 @@ fn noop_rerun(c: &mut Criterion) {
         assert_eq!(executed(&run(&graph, &mut store)), 7001);
     }
     let mut g = small(c);
+    let mut cpu = Vec::new();
     g.bench_function("noop_rerun_7001", |b| {
         b.iter(|| {
+            let c0 = main_thread_cpu_ms();
             let graph = Graph::load(Path::new(FOLD_FILE), &dag::stages::registry()).expect("graph");
             let mut store = Store::open_writer(dir.path(), false, true).expect("store");
             let rep = run(&graph, &mut store);
             store.put_run(&rep.record).expect("run record");
             assert_eq!(rep.record.cached, 7001);
+            drop((graph, store));
+            cpu.push(main_thread_cpu_ms() - c0);
             black_box(rep.record.elapsed_ms)
         })
     });
     g.finish();
+    print_cpu_median("noop_rerun_7001", cpu);
 }
 
 fn one_change(c: &mut Criterion) {
@@ -148,6 +175,7 @@ fn one_change(c: &mut Criterion) {
     }
     // Every iteration uses a salt never seen before, so it is always exactly one change.
     let mut salt = 1i64;
+    let mut cpu = Vec::new();
     let mut g = small(c);
     g.bench_function("one_change_7001", |b| {
         b.iter_custom(|iters| {
@@ -156,11 +184,13 @@ fn one_change(c: &mut Criterion) {
                 salt += 1;
                 let text = with_salt(&base, salt);
                 let t = Instant::now();
+                let c0 = main_thread_cpu_ms();
                 let graph = parse(FOLD_FILE, &text);
                 let mut store = Store::open_writer(dir.path(), false, true).expect("store");
                 let rep = run(&graph, &mut store);
                 store.put_run(&rep.record).expect("run record");
                 total += t.elapsed();
+                cpu.push(main_thread_cpu_ms() - c0);
                 let want: Vec<String> = (4..=7).map(|s| format!("design-0500/s{s}")).collect();
                 assert_eq!(rep.executed_paths(&graph), want, "exactly s4..s7 rerun");
             }
@@ -168,6 +198,7 @@ fn one_change(c: &mut Criterion) {
         })
     });
     g.finish();
+    print_cpu_median("one_change_7001 (the 4 nodes run on workers)", cpu);
 }
 
 /// The 700k-node graph and a store holding its whole study (built on first use only, so a
