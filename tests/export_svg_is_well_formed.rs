@@ -5,70 +5,8 @@
 use dag::export::plot::{Series, line_chart};
 use dag::export::svg::{Anchor, Style, Svg};
 
-/// Check tag balance and attribute quoting; return the element names in document order.
-fn check_xml(doc: &str) -> Vec<String> {
-    let body = doc
-        .strip_prefix("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n")
-        .expect("XML declaration");
-    let mut stack: Vec<String> = Vec::new();
-    let mut names = Vec::new();
-    let mut rest = body;
-    while let Some(open) = rest.find('<') {
-        let text = &rest[..open];
-        assert!(!text.contains('>'), "stray > in text {text:?}");
-        check_entities(text);
-        let close = rest[open..].find('>').expect("unclosed <") + open;
-        let tag = &rest[open + 1..close];
-        assert!(!tag.contains('<'), "< inside tag {tag:?}");
-        if let Some(name) = tag.strip_prefix('/') {
-            assert_eq!(
-                stack.pop().as_deref(),
-                Some(name.trim()),
-                "mismatched </{name}>"
-            );
-        } else {
-            let self_closing = tag.ends_with('/');
-            let inner = tag.trim_end_matches('/');
-            let name = inner.split_whitespace().next().unwrap().to_string();
-            check_attributes(inner[name.len()..].trim());
-            names.push(name.clone());
-            if !self_closing {
-                stack.push(name);
-            }
-        }
-        rest = &rest[close + 1..];
-    }
-    assert!(rest.trim().is_empty());
-    assert!(stack.is_empty(), "unclosed: {stack:?}");
-    assert_eq!(names.first().map(String::as_str), Some("svg"));
-    names
-}
-
-fn check_attributes(mut a: &str) {
-    while !a.is_empty() {
-        let eq = a.find('=').expect("attribute without =");
-        let key = a[..eq].trim();
-        assert!(
-            key.chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == ':')
-        );
-        let v = &a[eq + 1..];
-        assert!(v.starts_with('"'), "unquoted attribute {key}");
-        let end = v[1..].find('"').unwrap() + 1;
-        check_entities(&v[1..end]);
-        a = v[end + 1..].trim_start();
-    }
-}
-
-fn check_entities(s: &str) {
-    for (i, _) in s.match_indices('&') {
-        let ent = &s[i..s[i..].find(';').map_or(s.len(), |e| i + e + 1)];
-        assert!(
-            ["&amp;", "&lt;", "&gt;", "&quot;", "&apos;"].contains(&ent),
-            "bad entity {ent:?}"
-        );
-    }
-}
+mod readers;
+use readers::svg::check_xml;
 
 #[test]
 fn drawing_with_every_primitive_is_well_formed() {
