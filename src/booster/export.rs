@@ -285,7 +285,7 @@ pub fn profile_svg(b: &Booster, bench: &Bench) -> String {
             g.text(
                 [q[0] + 3.0, q[1] + 3.0],
                 name,
-                &Style::text(4.0, Anchor::Start),
+                &Style::text(1.3 * g.font_mm(), Anchor::Start),
             );
         }
     }
@@ -303,7 +303,7 @@ pub fn profile_svg(b: &Booster, bench: &Bench) -> String {
             g.text(
                 e,
                 &format!("{name} {lab}"),
-                &Style::text(3.0, Anchor::Start),
+                &Style::text(g.font_mm(), Anchor::Start),
             );
         }
     }

@@ -121,6 +121,9 @@ pub struct Svg {
     body: String,
     open_groups: usize,
     view: [f64; 4],
+    /// Label font size, user units: 1.2% of the larger drawing side (at least 3 mm), so
+    /// labels stay readable whether the drawing spans 100 mm or 2 m.
+    font: f64,
 }
 
 impl Svg {
@@ -134,7 +137,13 @@ impl Svg {
             body: String::new(),
             open_groups: 0,
             view: [x0, y0, w.max(1e-9), h.max(1e-9)],
+            font: (0.012 * w.max(h)).max(3.0),
         }
+    }
+
+    /// The label font size of this drawing (user units, mm).
+    pub fn font_mm(&self) -> f64 {
+        self.font
     }
 
     /// World point (y up) -> SVG user point (y down).
@@ -223,12 +232,12 @@ impl Svg {
         let n = [-u[1], u[0]];
         let a2 = [a[0] + n[0] * offset_mm, a[1] + n[1] * offset_mm];
         let b2 = [b[0] + n[0] * offset_mm, b[1] + n[1] * offset_mm];
-        let thin = Style::line("black", 0.18);
+        let thin = Style::line("black", 0.06 * self.font);
         if offset_mm != 0.0 {
             self.line(a, a2, &thin);
             self.line(b, b2, &thin);
         }
-        let tick = 1.5;
+        let tick = 0.5 * self.font;
         for q in [a2, b2] {
             self.line(
                 [q[0] - n[0] * tick, q[1] - n[1] * tick],
@@ -240,15 +249,15 @@ impl Svg {
         self.arrowhead(a2, [-u[0], -u[1]]);
         self.arrowhead(b2, u);
         let m = [
-            (a2[0] + b2[0]) / 2.0 + n[0] * 1.2,
-            (a2[1] + b2[1]) / 2.0 + n[1] * 1.2,
+            (a2[0] + b2[0]) / 2.0 + n[0] * 0.4 * self.font,
+            (a2[1] + b2[1]) / 2.0 + n[1] * 0.4 * self.font,
         ];
         self.rotated_text(m, label, u);
     }
 
     /// A filled arrowhead with its tip at `tip` pointing along unit vector `u`.
     fn arrowhead(&mut self, tip: [f64; 2], u: [f64; 2]) {
-        let (l, w) = (2.5, 0.9);
+        let (l, w) = (0.8 * self.font, 0.3 * self.font);
         let base = [tip[0] - u[0] * l, tip[1] - u[1] * l];
         let n = [-u[1], u[0]];
         self.polygon(
@@ -270,7 +279,7 @@ impl Svg {
             ang += 180.0;
         }
         let (x, y) = self.p(at);
-        let st = Style::text(3.0, Anchor::Middle);
+        let st = Style::text(self.font, Anchor::Middle);
         let _ = writeln!(
             self.body,
             r#"<text x="{}" y="{}" transform="rotate({} {} {})" {}>{}</text>"#,
@@ -319,7 +328,7 @@ impl Svg {
             centre[0] + (radius_mm + 3.0) * r.cos(),
             centre[1] + (radius_mm + 3.0) * r.sin(),
         ];
-        self.text(lab, label, &Style::text(3.0, Anchor::Middle));
+        self.text(lab, label, &Style::text(self.font, Anchor::Middle));
     }
 
     /// Open a named group (`<g id=..>`); close it with [`Svg::end_group`] (or at `finish`).
@@ -339,13 +348,15 @@ impl Svg {
     /// A legend box at `at` (top-left corner, world coordinates): a line sample and the label
     /// per entry.
     pub fn legend(&mut self, at: [f64; 2], entries: &[(&str, Style)]) {
-        let row = 5.0;
-        let w = 12.0
+        // Sizes scale with the drawing's font so the legend stays readable at any scale.
+        let f = self.font;
+        let row = 1.6 * f;
+        let w = 4.0 * f
             + entries
                 .iter()
-                .map(|(l, _)| l.chars().count() as f64 * 1.9)
+                .map(|(l, _)| l.chars().count() as f64 * 0.6 * f)
                 .fold(0.0, f64::max);
-        let h = row * entries.len() as f64 + 2.0;
+        let h = row * entries.len() as f64 + 0.6 * f;
         self.group("legend");
         self.polygon(
             &[
@@ -354,15 +365,15 @@ impl Svg {
                 [at[0] + w, at[1] - h],
                 [at[0], at[1] - h],
             ],
-            &Style::line("#888", 0.18).with_fill("white"),
+            &Style::line("#888", 0.06 * f).with_fill("white"),
         );
         for (i, (label, st)) in entries.iter().enumerate() {
-            let y = at[1] - row * (i as f64 + 0.5) - 1.0;
-            self.line([at[0] + 1.5, y], [at[0] + 8.5, y], st);
+            let y = at[1] - row * (i as f64 + 0.5) - 0.3 * f;
+            self.line([at[0] + 0.5 * f, y], [at[0] + 2.8 * f, y], st);
             self.text(
-                [at[0] + 10.0, y - 1.0],
+                [at[0] + 3.3 * f, y - 0.35 * f],
                 label,
-                &Style::text(3.0, Anchor::Start),
+                &Style::text(f, Anchor::Start),
             );
         }
         self.end_group();
@@ -433,7 +444,11 @@ mod tests {
     fn y_is_flipped_and_text_escaped() {
         let mut s = Svg::new([0.0, 0.0], [100.0, 50.0], 5.0);
         s.circle([10.0, 20.0], 2.0, &Style::default());
-        s.text([0.0, 0.0], "a<b & \"c\"", &Style::text(3.0, Anchor::Start));
+        s.text(
+            [0.0, 0.0],
+            "a<b & \"c\"",
+            &Style::text(self.font, Anchor::Start),
+        );
         let out = s.finish();
         assert!(out.contains(r#"viewBox="-5 -55 110 60""#), "{out}");
         assert!(out.contains(r#"cx="10" cy="-20""#));

@@ -225,7 +225,7 @@ pub fn svg_placement(
             "{title}: seed recline {} / extension {}, extra rotation {:.0} deg",
             placement.recline_index, placement.extension_index, placement.extra_rotation_deg
         ),
-        &Style::text(14.0, Anchor::Start),
+        &Style::text(1.3 * svg.font_mm(), Anchor::Start),
     );
     svg.finish()
 }
