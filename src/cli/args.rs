@@ -137,8 +137,6 @@ pub struct GcArgs {
 pub struct CacheArgs {
     #[command(subcommand)]
     pub cmd: CacheCmd,
-    #[command(flatten)]
-    pub store: StoreArg,
 }
 
 #[derive(Subcommand)]
@@ -147,10 +145,14 @@ pub enum CacheCmd {
     Verify {
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        store: StoreArg,
     },
     /// Entry and blob counts and sizes.
     Stats {
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        store: StoreArg,
     },
 }

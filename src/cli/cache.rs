@@ -8,8 +8,8 @@ use std::collections::HashSet;
 
 pub fn cache(a: CacheArgs) -> Result<i32, CliError> {
     match a.cmd {
-        CacheCmd::Verify { json } => verify(&a.store.store, json),
-        CacheCmd::Stats { json } => stats(&a.store.store, json),
+        CacheCmd::Verify { json, store } => verify(&store.store, json),
+        CacheCmd::Stats { json, store } => stats(&store.store, json),
     }
 }
 
