@@ -237,16 +237,20 @@ pub fn transform_deck(
     seed_model_file: &str,
     title: &str,
 ) -> Result<String, String> {
+    // Rounded to what positioning resolves (its tolerance is 0.005 mm), so every value is
+    // exact in 9 columns and the fixed-format fields keep a separating blank.
+    let round = |x: f64, per_unit: f64| (x * per_unit).round() / per_unit;
     let q = uq(placement.transform.rotation_wxyz);
     let mut ops = Vec::new();
     if let Some((axis, angle)) = q.axis_angle() {
         ops.push(TransformOp::Rotate {
-            axis: [axis.x, axis.y, axis.z],
+            axis: [round(axis.x, 1e6), round(axis.y, 1e6), round(axis.z, 1e6)],
             point: [0.0, 0.0, 0.0],
-            angle_deg: angle.to_degrees(),
+            angle_deg: round(angle.to_degrees(), 1e4),
         });
     }
-    ops.push(TransformOp::Translate(placement.transform.translation_mm));
+    let t = placement.transform.translation_mm.map(|t| round(t, 1e4));
+    ops.push(TransformOp::Translate(t));
     let mut d = Deck::new(title);
     d.comment(&format!(
         "dag: occupant seed recline {} extension {} placed per Appendix D (Table A2)",

@@ -140,6 +140,12 @@ impl Stage for Command {
             .tempdir_in(ctx.scratch_root)
             .map_err(|e| io("scratch dir", e))?;
         for (name, items) in &inputs.items {
+            // Input names become file names in the scratch dir: keep them inside it.
+            if name.is_empty() || name.contains(['/', '\\']) || name.starts_with('.') {
+                return Err(StageError::msg(format!(
+                    "input name `{name}` must be a plain file name (no `/`, no leading `.`)"
+                )));
+            }
             if items.len() == 1 {
                 std::fs::write(dir.path().join(name), items[0].as_slice())
                     .map_err(|e| io(name, e))?;
