@@ -118,7 +118,17 @@ impl Stage for BoosterStage {
             // A spec or settings error is a bug upstream or a bad override: fail the node.
             Err(e) => return Err(StageError::msg(e.to_string())),
         };
-        let flags = verdict.flag().into_iter().collect();
+        let mut flags: Vec<String> = verdict.flag().into_iter().collect();
+        if let Verdict::Ok(b) = &verdict {
+            let range = crate::study::table_ii::MASS_KG;
+            if !range.contains(b.mass_kg) {
+                // Not a rejection: the paper computes mass, it does not sample or check it.
+                flags.push(format!(
+                    "mass {:.2} kg outside the recorded range {}-{} kg (Table II #13)",
+                    b.mass_kg, range.min, range.max
+                ));
+            }
+        }
         Ok(Outputs {
             payloads: vec![output(&verdict)],
             log: None,
