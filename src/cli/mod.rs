@@ -29,13 +29,19 @@ pub mod exit {
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
     #[error(transparent)]
-    Graph(#[from] crate::engine::GraphError),
+    Graph(Box<crate::engine::GraphError>),
     #[error(transparent)]
     Store(#[from] crate::engine::store::StoreError),
     #[error("{0}")]
     Usage(String),
     #[error(transparent)]
     Other(#[from] anyhow::Error),
+}
+
+impl From<crate::engine::GraphError> for CliError {
+    fn from(e: crate::engine::GraphError) -> Self {
+        CliError::Graph(Box::new(e))
+    }
 }
 
 impl CliError {

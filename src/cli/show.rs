@@ -8,11 +8,14 @@ use crate::engine::record::ActionRecord;
 use crate::engine::stage::Inputs;
 use std::sync::Arc;
 
+/// Named output payloads of a node.
+pub(super) type NamedPayloads = Vec<(String, Vec<u8>)>;
+
 /// The record and the verified output payloads of the node at `path`.
 pub(super) fn outputs_of(
     store: &Store,
     path: &str,
-) -> Result<(ActionRecord, Vec<(String, Vec<u8>)>), CliError> {
+) -> Result<(ActionRecord, NamedPayloads), CliError> {
     let key = store.actions.key_for_path(path).ok_or_else(|| {
         CliError::Usage(format!(
             "no record for node `{path}` in store {}",

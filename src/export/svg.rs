@@ -444,11 +444,7 @@ mod tests {
     fn y_is_flipped_and_text_escaped() {
         let mut s = Svg::new([0.0, 0.0], [100.0, 50.0], 5.0);
         s.circle([10.0, 20.0], 2.0, &Style::default());
-        s.text(
-            [0.0, 0.0],
-            "a<b & \"c\"",
-            &Style::text(self.font, Anchor::Start),
-        );
+        s.text([0.0, 0.0], "a<b & \"c\"", &Style::text(3.0, Anchor::Start));
         let out = s.finish();
         assert!(out.contains(r#"viewBox="-5 -55 110 60""#), "{out}");
         assert!(out.contains(r#"cx="10" cy="-20""#));
