@@ -115,9 +115,12 @@ path = "leaf"
 stage = "fold"
 inputs = { in = "node-mid" }
 
+# A salt of its own: without it `other` does exactly `leaf`'s work (`node-mid` passes
+# `root` through) and would share its key, racing for who runs first.
 [[node]]
 path = "other"
 stage = "fold"
+params = { salt = 2 }
 inputs = { in = "root" }
 "#;
 
