@@ -11,7 +11,7 @@ const GRAPH: &str = r#"
 path = "node-{i:05}"
 stage = "text"
 for = { i = { range = [0, 3000] } }
-params = { text = "t" }
+params = { text = "t{i}" }
 "#;
 
 fn check(env: &Env, args: &[&str], read_one_line: bool) {

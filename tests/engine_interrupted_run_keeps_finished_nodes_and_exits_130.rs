@@ -103,7 +103,7 @@ fn interrupt_stops_queued_nodes_of_stages_that_do_not_poll_cancel() {
     use std::sync::atomic::{AtomicBool, Ordering};
     let mut reg = dag::engine::builtin::registry();
     reg.register(std::sync::Arc::new(Stubborn));
-    let src = "[[node]]\npath = \"s{i}\"\nstage = \"stubborn\"\nfor = { i = { range = [0, 8] } }\n";
+    let src = "[[node]]\npath = \"s{i}\"\nstage = \"stubborn\"\nfor = { i = { range = [0, 8] } }\nparams = { i = \"{i}\" }\n";
     let graph = Graph::parse(std::path::Path::new("g.toml"), src, &reg).unwrap();
     let dir = tempfile::TempDir::new().unwrap();
     let mut store = Store::open_writer(dir.path(), false, false).unwrap();

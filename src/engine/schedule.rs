@@ -228,6 +228,9 @@ pub fn run(
     let mut outcomes: Vec<Option<Outcome>> = vec![None; n];
     let mut notified = vec![false; n];
     let mut rerun_waiters: HashMap<NodeId, Vec<NodeId>> = HashMap::new();
+    // Keys being computed, with the nodes that need the same work and wait for it (two
+    // nodes with one key, e.g. variants sharing a settled state, run the work once).
+    let mut in_flight: HashMap<Digest, Vec<NodeId>> = HashMap::new();
     let mut corrupt_reason: HashMap<NodeId, String> = HashMap::new();
     let mut ready: VecDeque<NodeId> = (0..n).filter(|&i| waiting[i] == 0).collect();
     let mut running = 0usize;
@@ -309,6 +312,11 @@ pub fn run(
                     );
                     continue;
                 }
+                if let Some(parked) = in_flight.get_mut(&key) {
+                    parked.push(i);
+                    continue;
+                }
+                in_flight.insert(key, Vec::new());
                 obs.started(&graph.nodes[i].path, &why);
                 running += 1;
                 let pool = pool.get_or_insert_with(|| {
@@ -385,6 +393,12 @@ pub fn run(
                     let inline: Vec<Option<&[u8]>> =
                         outputs.iter().map(|p| p.inline.as_deref()).collect();
                     if let Err(e) = actions.put(&rec, &inline) {
+                        for p in in_flight.remove(&job.key).unwrap_or_default() {
+                            outcomes[p] = Some(Outcome::Failed {
+                                error: format!("cannot record the result: {e}"),
+                                log_tail: None,
+                            });
+                        }
                         outcomes[i] = Some(Outcome::Failed {
                             error: format!("cannot record the result: {e}"),
                             log_tail: None,
@@ -392,8 +406,25 @@ pub fn run(
                         obs.finished(&nd.path, outcomes[i].as_ref().unwrap());
                         continue;
                     }
-                    let entry = actions.get(&job.key).expect("just written");
-                    outs[i] = Some(entry.outputs.clone());
+                    let entry_outputs =
+                        actions.get(&job.key).expect("just written").outputs.clone();
+                    outs[i] = Some(entry_outputs.clone());
+                    for p in in_flight.remove(&job.key).unwrap_or_default() {
+                        outs[p] = Some(entry_outputs.clone());
+                        outcomes[p] = Some(Outcome::Cached);
+                        if let Err(e) = actions.alias(&graph.nodes[p].path, &job.key) {
+                            log_errors.push(e.to_string());
+                        }
+                        obs.cached(&graph.nodes[p].path);
+                        complete(
+                            graph,
+                            p,
+                            &mut waiting,
+                            &mut notified,
+                            &mut rerun_waiters,
+                            &mut ready,
+                        );
+                    }
                     let oc = Outcome::Executed {
                         why: job.why,
                         duration_ms,
@@ -421,6 +452,17 @@ pub fn run(
                         obs.finished(&graph.nodes[job.node].path, &Outcome::NotRun);
                         continue;
                     }
+                    for p in in_flight.remove(&job.key).unwrap_or_default() {
+                        let oc = Outcome::Failed {
+                            error: format!(
+                                "same work as {}, which failed: {error}",
+                                graph.nodes[job.node].path
+                            ),
+                            log_tail: log_tail.clone(),
+                        };
+                        obs.finished(&graph.nodes[p].path, &oc);
+                        outcomes[p] = Some(oc);
+                    }
                     let oc = Outcome::Failed { error, log_tail };
                     obs.finished(&graph.nodes[job.node].path, &oc);
                     outcomes[job.node] = Some(oc);
@@ -442,6 +484,9 @@ pub fn run(
                         &mut ready,
                         &mut log_errors,
                     );
+                    // The parked duplicates wait for the producer too, then come back ready.
+                    let parked = in_flight.remove(&job.key).unwrap_or_default();
+                    rerun_waiters.entry(producer).or_default().extend(parked);
                 }
             }
         }
