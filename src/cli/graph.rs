@@ -56,6 +56,7 @@ pub fn graph(a: GraphArgs) -> Result<i32, CliError> {
         s.push_str("}\n");
     }
     emit(&s);
+    super::skip_drop((g, s));
     Ok(exit::OK)
 }
 

@@ -48,6 +48,14 @@ impl CliError {
     }
 }
 
+/// Leaves `big` (a 700k-node graph, a loaded action log) to the OS instead of freeing it:
+/// `main` exits right after the command's output is written, and freeing millions of small
+/// allocations one by one cost 1.6 s at 700k nodes. Only for values whose drop has no effect
+/// beyond memory (the store lock is a `flock`, released when the process exits).
+pub(crate) fn skip_drop<T>(big: T) {
+    std::mem::forget(big);
+}
+
 /// Parses arguments, runs the command, returns the exit code.
 pub fn main() -> i32 {
     let cli = match Cli::try_parse() {

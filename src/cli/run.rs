@@ -148,11 +148,13 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
         ));
         emit(&s);
     }
-    Ok(if rec.interrupted {
+    let code = if rec.interrupted {
         exit::INTERRUPTED
     } else if !rec.failed.is_empty() {
         exit::FAILED
     } else {
         exit::OK
-    })
+    };
+    super::skip_drop((graph, store, report));
+    Ok(code)
 }

@@ -58,5 +58,6 @@ pub fn status(a: StatusArgs) -> Result<i32, CliError> {
         ));
         emit(&s);
     }
+    super::skip_drop((graph, store, st));
     Ok(exit::OK)
 }
