@@ -2,7 +2,8 @@
 //!
 //! Why a log and not one file per key: a no-op rerun of a 7,000-node study must cost tens of
 //! milliseconds, and opening 7,000 small files costs more than that; one sequential read of
-//! the log plus an in-memory index does not. Atomicity is per frame instead of per file:
+//! the log (streamed in chunks, never held whole) building an in-memory index does not.
+//! Records and inline payloads stay in the file and are read with positioned reads. Atomicity is per frame instead of per file:
 //!
 //! `b"DAGA"` · kind u8 · body length u32 LE · body · first 16 bytes of BLAKE3(kind ‖ body)
 //!
@@ -19,6 +20,7 @@ use crate::engine::record::ActionRecord;
 use serde::{Deserialize, Serialize};
 use std::fs::{File, OpenOptions};
 use std::io::{self, Write};
+use std::os::unix::fs::FileExt;
 use std::path::{Path, PathBuf};
 
 /// Payloads up to this size are stored inline in the action frame instead of a blob file.
@@ -56,7 +58,7 @@ struct AliasFrame<'a> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OutRef {
     pub digest: Digest,
-    /// (offset, length) of the inline payload inside the log, or `None` for a blob file.
+    /// (offset, length) of the inline payload inside the log file, or `None` for a blob file.
     pub inline: Option<(usize, usize)>,
 }
 
@@ -64,18 +66,23 @@ pub struct OutRef {
 #[derive(Debug, Clone)]
 pub struct Entry {
     pub outputs: Box<[OutRef]>,
-    record: (usize, usize),
+    /// (offset, length) of the postcard record inside the log file.
+    record: (u64, u32),
 }
 
-/// The loaded log: its bytes and the index over them.
+/// The loaded log: an index over the file, which stays on disk (records and inline payloads
+/// are read with positioned reads when needed; at 700k nodes the file is 263 MB).
 pub struct ActionLog {
     path: PathBuf,
-    buf: Vec<u8>,
+    /// The log file (appending when writable); `None` for a reader of a store without one.
+    file: Option<File>,
+    writable: bool,
+    /// Length of the log: end of the last valid frame, plus appended frames.
+    len: u64,
     index: FastMap<Digest, Entry>,
     by_path: FastMap<Box<str>, Digest>,
     /// Frames appended since the last [`ActionLog::sync`].
     unsynced: bool,
-    file: Option<File>,
     /// Human-readable notes about frames skipped while loading.
     pub load_warnings: Vec<String>,
 }
@@ -104,55 +111,115 @@ fn offset_in(outer: &[u8], inner: &[u8]) -> usize {
     inner.as_ptr() as usize - outer.as_ptr() as usize
 }
 
+/// Bytes read from the log per refill while loading.
+const CHUNK: usize = 4 << 20;
+
+/// A sliding window over the log file, so loading never holds the whole file.
+struct Window<'f> {
+    file: &'f File,
+    file_len: u64,
+    /// File offset of `buf[0]`.
+    base: u64,
+    buf: Vec<u8>,
+}
+
+impl Window<'_> {
+    /// Makes bytes `[pos, pos + len)` available (dropping those before `pos`); `false` if
+    /// they run past the end of the file.
+    fn fill(&mut self, pos: u64, len: usize) -> io::Result<bool> {
+        let Some(end) = pos.checked_add(len as u64).filter(|&e| e <= self.file_len) else {
+            return Ok(false);
+        };
+        let have = self.base + self.buf.len() as u64;
+        if pos >= self.base && end <= have {
+            return Ok(true);
+        }
+        if pos > self.base {
+            let drop = ((pos - self.base) as usize).min(self.buf.len());
+            self.buf.drain(..drop);
+            self.base += drop as u64;
+        }
+        let have = self.base + self.buf.len() as u64;
+        let want = ((end - have) as usize).max(CHUNK).min((self.file_len - have) as usize);
+        let old = self.buf.len();
+        self.buf.resize(old + want, 0);
+        self.file.read_exact_at(&mut self.buf[old..], have)?;
+        Ok(true)
+    }
+
+    /// Bytes `[pos, pos + len)`, made available by [`Window::fill`].
+    fn get(&self, pos: u64, len: usize) -> &[u8] {
+        let s = (pos - self.base) as usize;
+        &self.buf[s..s + len]
+    }
+}
+
 impl ActionLog {
     /// Loads `root/actions.log`; `writable` opens it for appending and truncates a torn tail.
     pub fn open(root: &Path, writable: bool) -> io::Result<ActionLog> {
         let path = root.join("actions.log");
-        let buf = match std::fs::read(&path) {
-            Ok(b) => b,
-            Err(e) if e.kind() == io::ErrorKind::NotFound => Vec::new(),
-            Err(e) => return Err(e),
+        let file = if writable {
+            Some(
+                OpenOptions::new()
+                    .create(true)
+                    .append(true)
+                    .read(true)
+                    .open(&path)?,
+            )
+        } else {
+            match File::open(&path) {
+                Ok(f) => Some(f),
+                Err(e) if e.kind() == io::ErrorKind::NotFound => None,
+                Err(e) => return Err(e),
+            }
+        };
+        let file_len = match &file {
+            Some(f) => f.metadata()?.len(),
+            None => 0,
         };
         // Frames are a few hundred bytes: size the maps once instead of rehashing as they grow.
-        let expect = buf.len() / 256;
+        let expect = (file_len / 384) as usize;
         let mut log = ActionLog {
             path,
-            buf,
+            file: None,
+            writable,
+            len: 0,
             index: FastMap::with_capacity_and_hasher(expect, Default::default()),
             by_path: FastMap::with_capacity_and_hasher(expect, Default::default()),
             unsynced: false,
-            file: None,
             load_warnings: Vec::new(),
         };
-        let good_end = log.scan();
-        if writable {
-            let file = OpenOptions::new()
-                .create(true)
-                .append(true)
-                .read(true)
-                .open(&log.path)?;
-            if good_end < log.buf.len() {
+        if let Some(f) = &file {
+            let good_end = log.scan(f, file_len)?;
+            log.len = good_end;
+            if writable && good_end < file_len {
                 log.load_warnings.push(format!(
                     "actions.log: torn tail of {} bytes truncated",
-                    log.buf.len() - good_end
+                    file_len - good_end
                 ));
-                file.set_len(good_end as u64)?;
-                log.buf.truncate(good_end);
+                f.set_len(good_end)?;
             }
-            log.file = Some(file);
         }
+        log.file = file;
         Ok(log)
     }
 
-    /// Indexes every valid frame; returns the end offset of the last valid frame.
-    fn scan(&mut self) -> usize {
-        let mut pos = 0;
-        let mut good_end = 0;
-        let buf = std::mem::take(&mut self.buf);
-        while pos + HEADER + SUM <= buf.len() {
-            match Self::parse_frame(&buf, pos) {
-                Some((kind, body_range, next)) => {
-                    self.apply(&buf, kind, body_range);
+    /// Indexes every valid frame, streaming the file; returns the end of the last valid frame.
+    fn scan(&mut self, file: &File, file_len: u64) -> io::Result<u64> {
+        let mut w = Window {
+            file,
+            file_len,
+            base: 0,
+            buf: Vec::new(),
+        };
+        let min = (HEADER + SUM) as u64;
+        let mut pos = 0u64;
+        let mut good_end = 0u64;
+        while pos + min <= file_len {
+            match Self::parse_frame(&mut w, pos)? {
+                Some((kind, len, next)) => {
+                    let body = w.get(pos + HEADER as u64, len);
+                    self.apply(kind, body, pos + HEADER as u64);
                     pos = next;
                     good_end = next;
                 }
@@ -160,12 +227,14 @@ impl ActionLog {
                     // Resynchronise on the next magic that starts a valid frame.
                     let start = pos;
                     pos += 1;
-                    while pos + HEADER + SUM <= buf.len()
-                        && !(buf[pos..pos + 4] == *MAGIC && Self::parse_frame(&buf, pos).is_some())
-                    {
+                    while pos + min <= file_len {
+                        w.fill(pos, 4)?;
+                        if w.get(pos, 4) == MAGIC && Self::parse_frame(&mut w, pos)?.is_some() {
+                            break;
+                        }
                         pos += 1;
                     }
-                    if pos + HEADER + SUM <= buf.len() {
+                    if pos + min <= file_len {
                         self.load_warnings.push(format!(
                             "actions.log: corrupt frame at byte {start} ({} bytes) skipped; its node will be recomputed",
                             pos - start
@@ -174,46 +243,50 @@ impl ActionLog {
                 }
             }
         }
-        self.buf = buf;
-        good_end
+        Ok(good_end)
     }
 
-    fn parse_frame(buf: &[u8], pos: usize) -> Option<(u8, (usize, usize), usize)> {
-        if buf[pos..pos + 4] != *MAGIC {
-            return None;
+    /// A valid frame at `pos`: (kind, body length, end offset), checksum verified.
+    fn parse_frame(w: &mut Window<'_>, pos: u64) -> io::Result<Option<(u8, usize, u64)>> {
+        if !w.fill(pos, HEADER)? {
+            return Ok(None);
         }
-        let kind = buf[pos + 4];
-        let len = u32::from_le_bytes(buf[pos + 5..pos + 9].try_into().ok()?) as usize;
-        let body_start = pos + HEADER;
-        let end = body_start.checked_add(len)?.checked_add(SUM)?;
-        if end > buf.len() {
-            return None;
+        let head = w.get(pos, HEADER);
+        if head[..4] != *MAGIC {
+            return Ok(None);
         }
-        let body = &buf[body_start..body_start + len];
-        if checksum(kind, body)[..] != buf[body_start + len..end] {
-            return None;
+        let kind = head[4];
+        let len = u32::from_le_bytes(head[5..9].try_into().expect("4 bytes")) as usize;
+        if !w.fill(pos, HEADER + len + SUM)? {
+            return Ok(None);
         }
-        Some((kind, (body_start, len), end))
+        let body = w.get(pos + HEADER as u64, len);
+        let sum = w.get(pos + (HEADER + len) as u64, SUM);
+        if checksum(kind, body)[..] != *sum {
+            return Ok(None);
+        }
+        Ok(Some((kind, len, pos + (HEADER + len + SUM) as u64)))
     }
 
-    fn apply(&mut self, buf: &[u8], kind: u8, (start, len): (usize, usize)) {
-        let body = &buf[start..start + len];
+    /// Indexes one frame body that starts at file offset `at`.
+    fn apply(&mut self, kind: u8, body: &[u8], at: u64) {
         match kind {
             KIND_ACTION => {
                 let Ok(f) = postcard::from_bytes::<ActionFrame>(body) else {
                     self.load_warnings
-                        .push(format!("actions.log: undecodable action at byte {start}"));
+                        .push(format!("actions.log: undecodable action at byte {at}"));
                     return;
                 };
+                let off = |s: &[u8]| at as usize + offset_in(body, s);
                 let outputs = f
                     .outputs
                     .iter()
                     .map(|o| OutRef {
                         digest: o.digest,
-                        inline: o.inline.map(|s| (offset_in(buf, s), s.len())),
+                        inline: o.inline.map(|s| (off(s), s.len())),
                     })
                     .collect();
-                let record = (offset_in(buf, f.record), f.record.len());
+                let record = (off(f.record) as u64, f.record.len() as u32);
                 self.by_path.insert(f.path.into(), f.key);
                 self.index.insert(f.key, Entry { outputs, record });
             }
@@ -228,29 +301,34 @@ impl ActionLog {
                 }
             }
             _ => self.load_warnings.push(format!(
-                "actions.log: unknown frame kind {kind} at byte {start}"
+                "actions.log: unknown frame kind {kind} at byte {at}"
             )),
         }
     }
 
     fn append(&mut self, kind: u8, body: &[u8]) -> io::Result<()> {
         let bytes = frame(kind, body);
-        let file = self
-            .file
-            .as_mut()
-            .ok_or_else(|| io::Error::other("action log opened read-only"))?;
+        let file = match &mut self.file {
+            Some(f) if self.writable => f,
+            _ => return Err(io::Error::other("action log opened read-only")),
+        };
         file.write_all(&bytes)?;
         self.unsynced = true;
-        let base = self.buf.len();
-        self.buf.extend_from_slice(&bytes);
-        self.apply_appended(kind, base + HEADER, body.len());
+        let at = self.len + HEADER as u64;
+        self.len += bytes.len() as u64;
+        self.apply(kind, body, at);
         Ok(())
     }
 
-    fn apply_appended(&mut self, kind: u8, start: usize, len: usize) {
-        let buf = std::mem::take(&mut self.buf);
-        self.apply(&buf, kind, (start, len));
-        self.buf = buf;
+    /// Reads `len` bytes at `off` from the log file.
+    fn read_at(&self, off: u64, len: usize) -> io::Result<Vec<u8>> {
+        let f = self
+            .file
+            .as_ref()
+            .ok_or_else(|| io::Error::other("no action log file"))?;
+        let mut v = vec![0u8; len];
+        f.read_exact_at(&mut v, off)?;
+        Ok(v)
     }
 
     /// Records an executed action; payloads given as `Some` are stored inline.
@@ -307,9 +385,10 @@ impl ActionLog {
         self.index.get(key)
     }
 
-    /// Decodes the full record of an entry.
+    /// Decodes the full record of an entry (read from the log file).
     pub fn record(&self, e: &Entry) -> Option<ActionRecord> {
-        postcard::from_bytes(&self.buf[e.record.0..e.record.0 + e.record.1]).ok()
+        let bytes = self.read_at(e.record.0, e.record.1 as usize).ok()?;
+        postcard::from_bytes(&bytes).ok()
     }
 
     /// The key a node path last resolved to.
@@ -323,14 +402,13 @@ impl ActionLog {
             .and_then(|e| self.record(e))
     }
 
-    /// The inline payload of an output, verified; `None` if it lives in a blob file.
+    /// The inline payload of an output, read and verified; `None` if it lives in a blob file.
     pub fn inline(&self, o: &OutRef) -> Option<Result<Vec<u8>, String>> {
         let (off, len) = o.inline?;
-        let bytes = &self.buf[off..off + len];
-        Some(if Digest::of(bytes) == o.digest {
-            Ok(bytes.to_vec())
-        } else {
-            Err("inline payload does not match its digest".to_string())
+        Some(match self.read_at(off as u64, len) {
+            Ok(bytes) if Digest::of(&bytes) == o.digest => Ok(bytes),
+            Ok(_) => Err("inline payload does not match its digest".to_string()),
+            Err(e) => Err(format!("inline payload unreadable: {e}")),
         })
     }
 
@@ -345,7 +423,7 @@ impl ActionLog {
 
     /// Bytes in the log.
     pub fn bytes(&self) -> usize {
-        self.buf.len()
+        self.len as usize
     }
 
     /// All live keys with entries.
@@ -376,11 +454,16 @@ impl ActionLog {
                 continue;
             }
             let Some(rec) = self.record(e) else { continue };
-            let inl: Vec<Option<&[u8]>> = e
+            let inl_owned: Vec<Option<Vec<u8>>> = e
                 .outputs
                 .iter()
-                .map(|o| o.inline.map(|(off, len)| &self.buf[off..off + len]))
-                .collect();
+                .map(|o| {
+                    o.inline
+                        .map(|(off, len)| self.read_at(off as u64, len))
+                        .transpose()
+                })
+                .collect::<io::Result<_>>()?;
+            let inl: Vec<Option<&[u8]>> = inl_owned.iter().map(|o| o.as_deref()).collect();
             let recb = postcard::to_allocvec(&rec).map_err(io::Error::other)?;
             let outputs = rec
                 .outputs
