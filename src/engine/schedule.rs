@@ -149,7 +149,7 @@ pub fn dirty_reasons(
             new: n.stage.version(),
         });
     }
-    for (name, old, new) in prev.params.diff(&n.params) {
+    for (name, old, new) in prev.params.diff(&n.params()) {
         why.push(DirtyReason::ParamChanged { name, old, new });
     }
     let old_names: Vec<String> = prev.inputs.iter().map(|r| r.name.clone()).collect();
@@ -344,7 +344,7 @@ pub fn run(
                         node: nd.path.clone(),
                         stage: nd.stage.name().to_string(),
                         stage_version: nd.stage.version(),
-                        params: nd.params.clone(),
+                        params: nd.params(),
                         inputs: nd
                             .inputs
                             .iter()

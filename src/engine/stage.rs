@@ -41,7 +41,7 @@ impl InputSpec {
 }
 
 /// A declared output.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct OutputSpec {
     pub name: String,
     pub ty: String,

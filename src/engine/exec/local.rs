@@ -114,7 +114,7 @@ pub fn execute(
     };
     let started_unix_ms = unix_ms();
     let t0 = Instant::now();
-    let result = node.stage.run(&ctx, &node.params, &inputs);
+    let result = node.stage.run(&ctx, &node.params(), &inputs);
     let duration_ms = t0.elapsed().as_secs_f64() * 1e3;
     let out = match result {
         Ok(o) => o,

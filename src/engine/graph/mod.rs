@@ -32,15 +32,18 @@
 //! params the stage rejects, duplicate paths, bad templates, cycles (every node on them).
 pub mod error;
 mod file;
+mod path_index;
 pub mod template;
 
+use super::fasthash::FastMap;
 use super::params::{ParamValue, Params};
-use super::stage::{ANY, OutputSpec, Registry, Stage};
+use super::stage::{ANY, InputSpec, OutputSpec, Registry, Stage};
 use error::LineIndex;
 pub use error::{GraphError, GraphErrorKind};
 use file::{ForDecl, GraphFile, InputDecl, ListDecl};
+use path_index::PathIndex;
 use petgraph::graph::{DiGraph, NodeIndex};
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use template::{Binding, glob_match, interpolate, interpolate_param};
@@ -60,14 +63,23 @@ pub struct BoundInput {
 pub struct Node {
     pub path: String,
     pub stage: Arc<dyn Stage>,
-    pub params: Params,
-    /// Canonical params bytes, computed once (hashed into every key computation).
-    pub params_bytes: Vec<u8>,
+    /// Canonical params bytes ([`Params::canonical_bytes`]): hashed into every key
+    /// computation, and the only copy of the params kept (see [`Node::params`]).
+    pub params_bytes: Box<[u8]>,
     /// Bound inputs in the stage's declared order.
     pub inputs: Vec<BoundInput>,
-    pub outputs: Vec<OutputSpec>,
+    /// Declared outputs, shared by all nodes whose stage declares the same list.
+    pub outputs: Arc<[OutputSpec]>,
     /// Line of the `[[node]]` declaration.
     pub line: usize,
+}
+
+impl Node {
+    /// The node's params, decoded from [`Node::params_bytes`] (a decoded `Params` per node
+    /// cost ~640 bytes at rest; nodes that run or are explained decode them when needed).
+    pub fn params(&self) -> Params {
+        postcard::from_bytes(&self.params_bytes).expect("canonical params bytes decode")
+    }
 }
 
 /// A validated graph: nodes in topological order (producers before consumers).
@@ -77,42 +89,32 @@ pub struct Graph {
     /// `[graph] description`, if given.
     pub description: Option<String>,
     pub nodes: Vec<Node>,
-    pub by_path: HashMap<String, NodeId>,
+    by_path: PathIndex,
     /// For each node, the nodes that consume one of its outputs (deduplicated).
     pub dependants: Vec<Vec<NodeId>>,
 }
 
-struct Raw {
-    path: String,
-    stage: Arc<dyn Stage>,
-    params: Params,
-    /// Index of the `[[node]]` declaration in [`Decl`]s.
-    decl: usize,
-    /// Params set by `[[override]]`s, with their lines (later entries win), for errors.
-    override_lines: Vec<(String, usize)>,
-    /// Interpolated input references, parallel to the declaration's `input_names`.
-    inputs: Vec<InputDecl>,
-    line: usize,
-}
-
 /// What all instances of one `[[node]]` declaration share (kept once, not per node).
 struct Decl {
+    stage: Arc<dyn Stage>,
+    /// Fan-out lists of the `for`, in order.
+    lists: Vec<(String, Vec<toml::Value>)>,
     /// Param name -> line (defaults and the node's own params), for errors.
     param_lines: BTreeMap<String, usize>,
     input_names: Vec<String>,
     input_lines: Vec<usize>,
+    line: usize,
 }
 
-impl Raw {
-    /// Line on which param `name` was set for this node.
-    fn param_line(&self, decls: &[Decl], name: &str) -> Option<usize> {
-        self.override_lines
-            .iter()
-            .rev()
-            .find(|(k, _)| k == name)
-            .map(|(_, l)| *l)
-            .or_else(|| decls[self.decl].param_lines.get(name).copied())
-    }
+/// A bound input source whose producer is declared later: its output is resolved once
+/// every node's outputs are known.
+struct Deferred {
+    node: NodeId,
+    input: usize,
+    source: usize,
+    out_name: Option<String>,
+    ty: String,
+    line: usize,
 }
 
 impl Graph {
@@ -184,8 +186,7 @@ impl Graph {
             vars.insert(name.clone(), list);
         }
 
-        // Expand templates.
-        let mut raws: Vec<Raw> = Vec::new();
+        // Declarations.
         let mut decls: Vec<Decl> = Vec::with_capacity(gf.node.len());
         for decl in &gf.node {
             let line = line_of(src, decl.span().start);
@@ -236,15 +237,15 @@ impl Graph {
                     .collect::<Result<_, _>>()?,
             };
             let mut param_lines: BTreeMap<String, usize> = BTreeMap::new();
-            let defaults = gf.defaults.get(stage_name);
-            for (k, v) in defaults.into_iter().flatten() {
+            for (k, v) in gf.defaults.get(stage_name).into_iter().flatten() {
                 param_lines.insert(k.clone(), line_of(src, v.span().start));
             }
             for (k, v) in &d.params {
                 param_lines.insert(k.clone(), line_of(src, v.span().start));
             }
-            let decl_index = decls.len();
             decls.push(Decl {
+                stage,
+                lists,
                 param_lines,
                 input_names: d.inputs.keys().cloned().collect(),
                 input_lines: d
@@ -252,88 +253,64 @@ impl Graph {
                     .values()
                     .map(|v| line_of(src, v.span().start))
                     .collect(),
+                line,
             });
-            let bindings = CrossProduct::new(&lists);
-            raws.reserve(bindings.len());
-            for binding in bindings {
-                let tmpl_err = |e: String| {
-                    err(
-                        line,
-                        Some(d.path.get_ref()),
-                        None,
-                        GraphErrorKind::BadTemplate(e),
-                    )
-                };
-                let path = interpolate(d.path.get_ref(), &binding).map_err(tmpl_err)?;
-                let mut params = Params::default();
-                for (k, v) in defaults.into_iter().flatten() {
-                    params.0.insert(
-                        k.clone(),
-                        interpolate_param(v.get_ref(), &binding).map_err(tmpl_err)?,
-                    );
-                }
-                for (k, v) in &d.params {
-                    params.0.insert(
-                        k.clone(),
-                        interpolate_param(v.get_ref(), &binding).map_err(tmpl_err)?,
-                    );
-                }
-                let mut inputs = Vec::with_capacity(d.inputs.len());
-                for v in d.inputs.values() {
-                    let iv = match v.get_ref() {
-                        InputDecl::One(s) => {
-                            InputDecl::One(interpolate(s, &binding).map_err(tmpl_err)?)
-                        }
-                        InputDecl::Many(list) => InputDecl::Many(
-                            list.iter()
-                                .map(|s| interpolate(s, &binding))
-                                .collect::<Result<_, _>>()
-                                .map_err(tmpl_err)?,
-                        ),
-                    };
-                    inputs.push(iv);
-                }
-                raws.push(Raw {
-                    path,
-                    stage: stage.clone(),
-                    params,
-                    decl: decl_index,
-                    override_lines: Vec::new(),
-                    inputs,
-                    line,
-                });
+        }
+        let tmpl_err = |d: &file::NodeDecl, line: usize, e: String| {
+            err(
+                line,
+                Some(d.path.get_ref()),
+                None,
+                GraphErrorKind::BadTemplate(e),
+            )
+        };
+
+        // Pass 1: every node's path (only), so overrides and references can be resolved
+        // before any node is built.
+        let total: usize = decls
+            .iter()
+            .map(|d| CrossProduct::new(&d.lists).len())
+            .sum();
+        let mut paths: Vec<String> = Vec::with_capacity(total);
+        let mut decl_of: Vec<u32> = Vec::with_capacity(total);
+        for (di, (decl, d)) in decls.iter().zip(&gf.node).enumerate() {
+            let d = d.get_ref();
+            for binding in CrossProduct::new(&decl.lists) {
+                paths.push(
+                    interpolate(d.path.get_ref(), &binding)
+                        .map_err(|e| tmpl_err(d, decl.line, e))?,
+                );
+                decl_of.push(di as u32);
             }
         }
 
         // Paths must be unique.
-        let mut by_path: HashMap<String, NodeId> = HashMap::with_capacity(raws.len());
-        for (i, r) in raws.iter().enumerate() {
-            if let Some(&first) = by_path.get(&r.path) {
-                return Err(err(
-                    r.line,
-                    Some(&r.path),
-                    None,
-                    GraphErrorKind::DuplicatePath {
-                        first_line: raws[first].line,
-                    },
-                ));
-            }
-            by_path.insert(r.path.clone(), i);
-        }
+        let index = PathIndex::build(&paths).map_err(|(later, first)| {
+            err(
+                decls[decl_of[later] as usize].line,
+                Some(&paths[later]),
+                None,
+                GraphErrorKind::DuplicatePath {
+                    first_line: decls[decl_of[first] as usize].line,
+                },
+            )
+        })?;
+        drop(decl_of);
 
-        // Overrides.
+        // Overrides: which apply to which node, in file order.
         let mut sorted_paths: Option<Vec<(&str, NodeId)>> = None;
-        for o in &gf.overrides {
+        let mut node_overrides: FastMap<NodeId, Vec<usize>> = FastMap::default();
+        for (k, o) in gf.overrides.iter().enumerate() {
             let line = line_of(src, o.span().start);
             let od = o.get_ref();
             let hits: Vec<NodeId> = if od.pattern.contains('*') {
-                let sp = sorted_paths.get_or_insert_with(|| sorted(&by_path));
+                let sp = sorted_paths.get_or_insert_with(|| sorted(&paths));
                 sp.iter()
                     .filter(|(p, _)| glob_match(&od.pattern, p))
                     .map(|(_, i)| *i)
                     .collect()
             } else {
-                by_path.get(&od.pattern).copied().into_iter().collect()
+                index.get(&od.pattern, |i| &paths[i]).into_iter().collect()
             };
             if hits.is_empty() {
                 return Err(err(
@@ -346,210 +323,125 @@ impl Graph {
                 ));
             }
             for i in hits {
-                for (k, v) in &od.params {
-                    raws[i]
-                        .params
-                        .0
-                        .insert(k.clone(), ParamValue::from_toml(v.get_ref()));
-                    raws[i]
-                        .override_lines
-                        .push((k.clone(), line_of(src, v.span().start)));
-                }
+                node_overrides.entry(i).or_default().push(k);
             }
         }
-        drop(sorted_paths);
 
-        // Params and outputs per node, then bind inputs.
-        let mut nodes: Vec<Node> = Vec::with_capacity(raws.len());
-        for r in &mut raws {
-            let params = std::mem::take(&mut r.params);
-            if let Err(pe) = r.stage.check(&params) {
-                let top = pe.param.split('.').next().unwrap_or("");
-                let line = r.param_line(&decls, top).unwrap_or(r.line);
-                return Err(err(
-                    line,
-                    Some(&r.path),
-                    (!pe.param.is_empty()).then_some(pe.param.as_str()),
-                    GraphErrorKind::BadParam { reason: pe.reason },
-                ));
-            }
-            let outputs = r.stage.outputs(&params);
-            nodes.push(Node {
-                path: std::mem::take(&mut r.path),
-                stage: r.stage.clone(),
-                params_bytes: params.canonical_bytes(),
-                params,
-                inputs: Vec::new(),
-                outputs,
-                line: r.line,
-            });
-        }
-        let mut glob_cache: HashMap<String, Vec<NodeId>> = HashMap::new();
-        let mut sorted_paths: Option<Vec<(&str, NodeId)>> = None;
-        for (i, r) in raws.iter().enumerate() {
-            let specs = r.stage.inputs(&nodes[i].params);
-            let open = r.stage.open_inputs();
-            let decl = &decls[r.decl];
-            let mut bound: Vec<BoundInput> = Vec::with_capacity(specs.len().max(r.inputs.len()));
-            for (name, l) in decl.input_names.iter().zip(&decl.input_lines) {
-                if !open && !specs.iter().any(|s| &s.name == name) {
-                    return Err(err(
-                        *l,
-                        Some(&nodes[i].path),
-                        None,
-                        GraphErrorKind::UnknownInput {
-                            input: name.to_string(),
-                            declared: specs.iter().map(|s| s.name.clone()).collect(),
-                        },
-                    ));
+        // Pass 2: params (checked, then kept as bytes only), outputs and inputs per node.
+        let mut nodes: Vec<Node> = Vec::with_capacity(total);
+        let mut outputs_seen: HashSet<Arc<[OutputSpec]>> = HashSet::new();
+        let mut bind = Binder {
+            paths: &paths,
+            index: &index,
+            sorted_paths,
+            glob_cache: HashMap::new(),
+            deferred: Vec::new(),
+        };
+        let mut first_bind_err: Option<GraphError> = None;
+        let mut i: NodeId = 0;
+        for (decl, d) in decls.iter().zip(&gf.node) {
+            let d = d.get_ref();
+            let defaults = gf.defaults.get(d.stage.get_ref());
+            for binding in CrossProduct::new(&decl.lists) {
+                let terr = |e| tmpl_err(d, decl.line, e);
+                let mut params = Params::default();
+                for (k, v) in defaults.into_iter().flatten().chain(&d.params) {
+                    params.0.insert(
+                        k.clone(),
+                        interpolate_param(v.get_ref(), &binding).map_err(terr)?,
+                    );
                 }
-            }
-            let mut order: Vec<(&str, &str, bool, bool)> = specs
-                .iter()
-                .map(|s| (s.name.as_str(), s.ty.as_str(), s.many, s.optional))
-                .collect();
-            if open {
-                for name in &decl.input_names {
-                    if !order.iter().any(|o| o.0 == name) {
-                        order.push((name.as_str(), ANY, true, false));
+                let ovs = node_overrides.get(&i).map(Vec::as_slice).unwrap_or(&[]);
+                for &k in ovs {
+                    for (name, v) in &gf.overrides[k].get_ref().params {
+                        params
+                            .0
+                            .insert(name.clone(), ParamValue::from_toml(v.get_ref()));
                     }
                 }
-            }
-            for (name, ty, many, optional) in order {
-                let Some(k) = decl.input_names.iter().position(|n| n == name) else {
-                    if optional {
-                        continue;
-                    }
+                if let Err(pe) = decl.stage.check(&params) {
+                    let top = pe.param.split('.').next().unwrap_or("");
+                    let line = ovs
+                        .iter()
+                        .rev()
+                        .find_map(|&k| gf.overrides[k].get_ref().params.get(top))
+                        .map(|v| line_of(src, v.span().start))
+                        .or_else(|| decl.param_lines.get(top).copied())
+                        .unwrap_or(decl.line);
                     return Err(err(
-                        r.line,
-                        Some(&nodes[i].path),
-                        None,
-                        GraphErrorKind::MissingInput {
-                            input: name.to_string(),
-                            detail: "not bound in `inputs`".into(),
-                        },
+                        line,
+                        Some(&paths[i]),
+                        (!pe.param.is_empty()).then_some(pe.param.as_str()),
+                        GraphErrorKind::BadParam { reason: pe.reason },
                     ));
+                }
+                let refs: Vec<InputDecl> = d
+                    .inputs
+                    .values()
+                    .map(|v| match v.get_ref() {
+                        InputDecl::One(s) => interpolate(s, &binding).map(InputDecl::One),
+                        InputDecl::Many(list) => list
+                            .iter()
+                            .map(|s| interpolate(s, &binding))
+                            .collect::<Result<_, _>>()
+                            .map(InputDecl::Many),
+                    })
+                    .collect::<Result<_, _>>()
+                    .map_err(terr)?;
+                let outs = decl.stage.outputs(&params);
+                let outputs = match outputs_seen.get(outs.as_slice()) {
+                    Some(o) => o.clone(),
+                    None => {
+                        let o: Arc<[OutputSpec]> = outs.into();
+                        outputs_seen.insert(o.clone());
+                        o
+                    }
                 };
-                let (decl, l) = (&r.inputs[k], &decl.input_lines[k]);
-                let refs: Vec<&str> = match decl {
-                    InputDecl::One(s) => vec![s.as_str()],
-                    InputDecl::Many(v) => v.iter().map(|s| s.as_str()).collect(),
+                let inputs = if first_bind_err.is_none() {
+                    let specs = decl.stage.inputs(&params);
+                    bind.bind(&err, &nodes, i, decl, &specs, &refs)
+                        .unwrap_or_else(|e| {
+                            first_bind_err = Some(e);
+                            Vec::new()
+                        })
+                } else {
+                    Vec::new()
                 };
-                let mut sources = Vec::new();
-                for rf in refs {
-                    let (node_ref, out_name) = match rf.rsplit_once(':') {
-                        Some((n, o)) => (n, Some(o)),
-                        None => (rf, None),
-                    };
-                    let producers: Vec<NodeId> = if node_ref.contains('*') {
-                        if let Some(v) = glob_cache.get(node_ref) {
-                            v.clone()
-                        } else {
-                            let sp = sorted_paths.get_or_insert_with(|| sorted(&by_path));
-                            let v: Vec<NodeId> = sp
-                                .iter()
-                                .filter(|(p, _)| glob_match(node_ref, p))
-                                .map(|(_, i)| *i)
-                                .collect();
-                            glob_cache.insert(node_ref.to_string(), v.clone());
-                            v
-                        }
-                    } else {
-                        by_path.get(node_ref).copied().into_iter().collect()
-                    };
-                    if producers.is_empty() {
-                        return Err(err(
-                            *l,
-                            Some(&nodes[i].path),
-                            None,
-                            GraphErrorKind::MissingInput {
-                                input: name.to_string(),
-                                detail: format!("no node matches `{node_ref}`"),
-                            },
-                        ));
-                    }
-                    for p in producers {
-                        let outs = &nodes[p].outputs;
-                        let oi = match out_name {
-                            Some(o) => outs.iter().position(|s| s.name == o).ok_or_else(|| {
-                                err(
-                                    *l,
-                                    Some(&nodes[i].path),
-                                    None,
-                                    GraphErrorKind::MissingInput {
-                                        input: name.to_string(),
-                                        detail: format!(
-                                            "{} has no output `{o}` (outputs: {})",
-                                            nodes[p].path,
-                                            outs.iter()
-                                                .map(|s| s.name.as_str())
-                                                .collect::<Vec<_>>()
-                                                .join(", ")
-                                        ),
-                                    },
-                                )
-                            })?,
-                            None if outs.len() == 1 => 0,
-                            None => {
-                                return Err(err(
-                                    *l,
-                                    Some(&nodes[i].path),
-                                    None,
-                                    GraphErrorKind::MissingInput {
-                                        input: name.to_string(),
-                                        detail: format!(
-                                            "{} has {} outputs; name one as `{}:<output>` ({})",
-                                            nodes[p].path,
-                                            outs.len(),
-                                            nodes[p].path,
-                                            outs.iter()
-                                                .map(|s| s.name.as_str())
-                                                .collect::<Vec<_>>()
-                                                .join(", ")
-                                        ),
-                                    },
-                                ));
-                            }
-                        };
-                        let found = &outs[oi].ty;
-                        if ty != ANY && found != ty {
-                            return Err(err(
-                                *l,
-                                Some(&nodes[i].path),
-                                None,
-                                GraphErrorKind::WrongType {
-                                    input: name.to_string(),
-                                    expected: ty.to_string(),
-                                    found: found.clone(),
-                                    producer: format!("{}:{}", nodes[p].path, outs[oi].name),
-                                },
-                            ));
-                        }
-                        sources.push((p, oi));
-                    }
-                }
-                if !many && sources.len() != 1 {
-                    return Err(err(
-                        *l,
-                        Some(&nodes[i].path),
-                        None,
-                        GraphErrorKind::MissingInput {
-                            input: name.to_string(),
-                            detail: format!(
-                                "takes exactly one artifact, bound to {}",
-                                sources.len()
-                            ),
-                        },
-                    ));
-                }
-                bound.push(BoundInput {
-                    name: name.to_string(),
-                    sources,
+                nodes.push(Node {
+                    path: String::new(),
+                    stage: decl.stage.clone(),
+                    params_bytes: params.canonical_bytes().into_boxed_slice(),
+                    inputs,
+                    outputs,
+                    line: decl.line,
                 });
+                i += 1;
             }
-            nodes[i].inputs = bound;
         }
-        drop(sorted_paths);
+        if let Some(e) = first_bind_err {
+            return Err(e);
+        }
+        // Sources whose producer was declared after the consumer.
+        for df in std::mem::take(&mut bind.deferred) {
+            let p = nodes[df.node].inputs[df.input].sources[df.source].0;
+            let name = nodes[df.node].inputs[df.input].name.clone();
+            let oi = resolve_output(
+                &err,
+                &paths,
+                &nodes[p].outputs,
+                p,
+                df.node,
+                &name,
+                df.out_name.as_deref(),
+                &df.ty,
+                df.line,
+            )?;
+            nodes[df.node].inputs[df.input].sources[df.source].1 = oi;
+        }
+        drop(bind);
+        for (n, p) in nodes.iter_mut().zip(paths) {
+            n.path = p;
+        }
 
         // Topological order; on a cycle, petgraph's Tarjan SCC names every node on it.
         let order = match kahn(&nodes) {
@@ -583,7 +475,7 @@ impl Graph {
                 ));
             }
         };
-        Ok(Graph::reorder(path, gf.graph, nodes, by_path, order))
+        Ok(Graph::reorder(path, gf.graph, nodes, index, order))
     }
 
     /// Renumbers nodes into topological order and builds the dependant lists.
@@ -591,7 +483,7 @@ impl Graph {
         path: &Path,
         meta: file::GraphMeta,
         nodes: Vec<Node>,
-        mut by_path: HashMap<String, NodeId>,
+        mut by_path: PathIndex,
         order: Vec<NodeId>,
     ) -> Graph {
         // Declaration order is usually topological already: then nothing moves.
@@ -613,9 +505,7 @@ impl Graph {
                 }
                 out.push(n);
             }
-            for v in by_path.values_mut() {
-                *v = new_id[*v];
-            }
+            by_path.renumber(&new_id);
             out
         };
         let mut dependants = vec![Vec::new(); out.len()];
@@ -649,7 +539,7 @@ impl Graph {
 
     /// The node with this path.
     pub fn node(&self, path: &str) -> Option<NodeId> {
-        self.by_path.get(path).copied()
+        self.by_path.get(path, |i| &self.nodes[i].path)
     }
 
     /// Every node downstream of `start` (inclusive), sorted.
@@ -694,10 +584,234 @@ fn kahn(nodes: &[Node]) -> Option<Vec<NodeId>> {
     (order.len() == n).then_some(order)
 }
 
-fn sorted(by_path: &HashMap<String, NodeId>) -> Vec<(&str, NodeId)> {
-    let mut v: Vec<(&str, NodeId)> = by_path.iter().map(|(p, &i)| (p.as_str(), i)).collect();
+/// Every path with its node, sorted (for glob matches, which list in path order).
+fn sorted(paths: &[String]) -> Vec<(&str, NodeId)> {
+    let mut v: Vec<(&str, NodeId)> = paths.iter().map(String::as_str).zip(0..).collect();
     v.sort_unstable();
     v
+}
+
+/// Error constructor of [`Graph::parse`]: (line, node, param, kind).
+type ErrFn<'a> = dyn Fn(usize, Option<&str>, Option<&str>, GraphErrorKind) -> GraphError + 'a;
+
+/// Binds input references to producers while nodes are being built.
+struct Binder<'p> {
+    paths: &'p [String],
+    index: &'p PathIndex,
+    sorted_paths: Option<Vec<(&'p str, NodeId)>>,
+    glob_cache: HashMap<String, Vec<NodeId>>,
+    deferred: Vec<Deferred>,
+}
+
+impl<'p> Binder<'p> {
+    /// Node `i`'s inputs in the stage's declared order; `built` holds nodes `0..i`.
+    #[allow(clippy::too_many_arguments)]
+    fn bind(
+        &mut self,
+        err: &ErrFn<'_>,
+        built: &[Node],
+        i: NodeId,
+        decl: &Decl,
+        specs: &[InputSpec],
+        refs: &[InputDecl],
+    ) -> Result<Vec<BoundInput>, GraphError> {
+        let path = self.paths[i].as_str();
+        let open = decl.stage.open_inputs();
+        for (name, l) in decl.input_names.iter().zip(&decl.input_lines) {
+            if !open && !specs.iter().any(|s| &s.name == name) {
+                return Err(err(
+                    *l,
+                    Some(path),
+                    None,
+                    GraphErrorKind::UnknownInput {
+                        input: name.to_string(),
+                        declared: specs.iter().map(|s| s.name.clone()).collect(),
+                    },
+                ));
+            }
+        }
+        let mut order: Vec<(&str, &str, bool, bool)> = specs
+            .iter()
+            .map(|s| (s.name.as_str(), s.ty.as_str(), s.many, s.optional))
+            .collect();
+        if open {
+            for name in &decl.input_names {
+                if !order.iter().any(|o| o.0 == name) {
+                    order.push((name.as_str(), ANY, true, false));
+                }
+            }
+        }
+        let mut bound: Vec<BoundInput> = Vec::with_capacity(order.len());
+        for (name, ty, many, optional) in order {
+            let Some(k) = decl.input_names.iter().position(|n| n == name) else {
+                if optional {
+                    continue;
+                }
+                return Err(err(
+                    decl.line,
+                    Some(path),
+                    None,
+                    GraphErrorKind::MissingInput {
+                        input: name.to_string(),
+                        detail: "not bound in `inputs`".into(),
+                    },
+                ));
+            };
+            let l = decl.input_lines[k];
+            let rs: Vec<&str> = match &refs[k] {
+                InputDecl::One(s) => vec![s.as_str()],
+                InputDecl::Many(v) => v.iter().map(|s| s.as_str()).collect(),
+            };
+            let mut sources = Vec::new();
+            for rf in rs {
+                let (node_ref, out_name) = match rf.rsplit_once(':') {
+                    Some((n, o)) => (n, Some(o)),
+                    None => (rf, None),
+                };
+                let producers: Vec<NodeId> = if node_ref.contains('*') {
+                    if let Some(v) = self.glob_cache.get(node_ref) {
+                        v.clone()
+                    } else {
+                        let paths = self.paths;
+                        let sp = self.sorted_paths.get_or_insert_with(|| sorted(paths));
+                        let v: Vec<NodeId> = sp
+                            .iter()
+                            .filter(|(p, _)| glob_match(node_ref, p))
+                            .map(|(_, i)| *i)
+                            .collect();
+                        self.glob_cache.insert(node_ref.to_string(), v.clone());
+                        v
+                    }
+                } else {
+                    let paths = self.paths;
+                    self.index
+                        .get(node_ref, |j| &paths[j])
+                        .into_iter()
+                        .collect()
+                };
+                if producers.is_empty() {
+                    return Err(err(
+                        l,
+                        Some(path),
+                        None,
+                        GraphErrorKind::MissingInput {
+                            input: name.to_string(),
+                            detail: format!("no node matches `{node_ref}`"),
+                        },
+                    ));
+                }
+                for p in producers {
+                    let oi = if p < i {
+                        resolve_output(
+                            err,
+                            self.paths,
+                            &built[p].outputs,
+                            p,
+                            i,
+                            name,
+                            out_name,
+                            ty,
+                            l,
+                        )?
+                    } else {
+                        self.deferred.push(Deferred {
+                            node: i,
+                            input: bound.len(),
+                            source: sources.len(),
+                            out_name: out_name.map(str::to_string),
+                            ty: ty.to_string(),
+                            line: l,
+                        });
+                        0
+                    };
+                    sources.push((p, oi));
+                }
+            }
+            if !many && sources.len() != 1 {
+                return Err(err(
+                    l,
+                    Some(path),
+                    None,
+                    GraphErrorKind::MissingInput {
+                        input: name.to_string(),
+                        detail: format!("takes exactly one artifact, bound to {}", sources.len()),
+                    },
+                ));
+            }
+            bound.push(BoundInput {
+                name: name.to_string(),
+                sources,
+            });
+        }
+        Ok(bound)
+    }
+}
+
+/// Index of the output of producer `p` that input `name` of node `i` takes, type-checked.
+#[allow(clippy::too_many_arguments)]
+fn resolve_output(
+    err: &ErrFn<'_>,
+    paths: &[String],
+    outs: &[OutputSpec],
+    p: NodeId,
+    i: NodeId,
+    name: &str,
+    out_name: Option<&str>,
+    ty: &str,
+    l: usize,
+) -> Result<usize, GraphError> {
+    let list = || {
+        outs.iter()
+            .map(|s| s.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let oi = match out_name {
+        Some(o) => outs.iter().position(|s| s.name == o).ok_or_else(|| {
+            err(
+                l,
+                Some(&paths[i]),
+                None,
+                GraphErrorKind::MissingInput {
+                    input: name.to_string(),
+                    detail: format!("{} has no output `{o}` (outputs: {})", paths[p], list()),
+                },
+            )
+        })?,
+        None if outs.len() == 1 => 0,
+        None => {
+            return Err(err(
+                l,
+                Some(&paths[i]),
+                None,
+                GraphErrorKind::MissingInput {
+                    input: name.to_string(),
+                    detail: format!(
+                        "{} has {} outputs; name one as `{}:<output>` ({})",
+                        paths[p],
+                        outs.len(),
+                        paths[p],
+                        list()
+                    ),
+                },
+            ));
+        }
+    };
+    let found = &outs[oi].ty;
+    if ty != ANY && found != ty {
+        return Err(err(
+            l,
+            Some(&paths[i]),
+            None,
+            GraphErrorKind::WrongType {
+                input: name.to_string(),
+                expected: ty.to_string(),
+                found: found.clone(),
+                producer: format!("{}:{}", paths[p], outs[oi].name),
+            },
+        ));
+    }
+    Ok(oi)
 }
 
 /// A true cycle inside a strongly connected component, in edge order: the shortest one
