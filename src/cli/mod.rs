@@ -56,6 +56,21 @@ pub(crate) fn skip_drop<T>(big: T) {
     std::mem::forget(big);
 }
 
+/// Loads and validates the graph while another thread opens the store: the two are
+/// independent and each took about a second at 700k nodes. A refused graph file is reported
+/// first, as if the store had not been opened (the opener is left to the process exit).
+pub(crate) fn graph_and_store<S: Send + 'static>(
+    graph: &std::path::Path,
+    open: impl FnOnce() -> Result<S, crate::engine::store::StoreError> + Send + 'static,
+) -> Result<(crate::engine::Graph, S), CliError> {
+    let opener = std::thread::spawn(open);
+    let g = crate::engine::Graph::load(graph, &crate::stages::registry())?;
+    let s = opener
+        .join()
+        .map_err(|_| anyhow::anyhow!("the thread opening the store panicked"))??;
+    Ok((g, s))
+}
+
 /// Parses arguments, runs the command, returns the exit code.
 pub fn main() -> i32 {
     let cli = match Cli::try_parse() {

@@ -48,9 +48,17 @@ impl Observer for Progress {
 }
 
 pub fn run(a: RunArgs) -> Result<i32, CliError> {
-    let registry = crate::stages::registry();
-    let graph = Graph::load(&a.graph, &registry)?;
-    let mut store = Store::open_writer(&a.store.store, a.no_wait, !a.no_fsync)?;
+    // A store that does not exist yet is created only once the graph file is accepted.
+    let (graph, mut store) = if a.store.store.is_dir() {
+        let (root, no_wait, durable) = (a.store.store.clone(), a.no_wait, !a.no_fsync);
+        super::graph_and_store(&a.graph, move || {
+            Store::open_writer(&root, no_wait, durable)
+        })?
+    } else {
+        let graph = Graph::load(&a.graph, &crate::stages::registry())?;
+        let store = Store::open_writer(&a.store.store, a.no_wait, !a.no_fsync)?;
+        (graph, store)
+    };
     for w in &store.actions.load_warnings {
         eprintln!("dag: warning: {w}");
     }

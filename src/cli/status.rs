@@ -2,13 +2,13 @@
 use super::args::StatusArgs;
 use super::output::{emit, emit_json};
 use super::{CliError, exit};
+use crate::engine::Store;
 use crate::engine::dirty::render;
 use crate::engine::status::{NodeStatus, counts, plan};
-use crate::engine::{Graph, Store};
 
 pub fn status(a: StatusArgs) -> Result<i32, CliError> {
-    let graph = Graph::load(&a.graph, &crate::stages::registry())?;
-    let store = Store::open_reader(&a.store.store)?;
+    let root = a.store.store.clone();
+    let (graph, store) = super::graph_and_store(&a.graph, move || Store::open_reader(&root))?;
     let st = plan(&graph, &store.actions);
     let (fresh, dirty, pending) = counts(&st);
     if a.json {

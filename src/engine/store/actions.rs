@@ -140,7 +140,9 @@ impl Window<'_> {
             self.base += drop as u64;
         }
         let have = self.base + self.buf.len() as u64;
-        let want = ((end - have) as usize).max(CHUNK).min((self.file_len - have) as usize);
+        let want = ((end - have) as usize)
+            .max(CHUNK)
+            .min((self.file_len - have) as usize);
         let old = self.buf.len();
         self.buf.resize(old + want, 0);
         self.file.read_exact_at(&mut self.buf[old..], have)?;
