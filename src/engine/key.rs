@@ -38,24 +38,45 @@ pub struct KeyInputs<'a> {
 
 /// Computes a node key per the table in the module docs.
 pub fn node_key(k: &KeyInputs<'_>) -> Digest {
-    // The derive-key hasher for KEY_CONTEXT, built once (it hashes the context string).
-    static BASE: std::sync::LazyLock<blake3::Hasher> =
-        std::sync::LazyLock::new(|| blake3::Hasher::new_derive_key(KEY_CONTEXT));
-    let mut h = BASE.clone();
-    h.update(&KEY_VERSION.to_le_bytes());
-    put_str(&mut h, k.stage);
-    h.update(&k.stage_version.to_le_bytes());
-    h.update(&(k.params_bytes.len() as u32).to_le_bytes());
-    h.update(k.params_bytes);
-    h.update(&(k.inputs.len() as u32).to_le_bytes());
+    let mut b = KeyBuilder::new(k.stage, k.stage_version, k.params_bytes, k.inputs.len());
     for (name, digests) in k.inputs {
-        put_str(&mut h, name);
-        h.update(&(digests.len() as u32).to_le_bytes());
+        b.input(name, digests.iter().copied());
+    }
+    b.finish()
+}
+
+/// The same key as [`node_key`], fed one input at a time, so a caller that already holds
+/// the digests elsewhere (a no-op check of 700k nodes) collects nothing.
+pub struct KeyBuilder(blake3::Hasher);
+
+impl KeyBuilder {
+    /// Starts a key: rows 1-5 of the table.
+    pub fn new(stage: &str, stage_version: u32, params_bytes: &[u8], inputs: usize) -> Self {
+        // The derive-key hasher for KEY_CONTEXT, built once (it hashes the context string).
+        static BASE: std::sync::LazyLock<blake3::Hasher> =
+            std::sync::LazyLock::new(|| blake3::Hasher::new_derive_key(KEY_CONTEXT));
+        let mut h = BASE.clone();
+        h.update(&KEY_VERSION.to_le_bytes());
+        put_str(&mut h, stage);
+        h.update(&stage_version.to_le_bytes());
+        h.update(&(params_bytes.len() as u32).to_le_bytes());
+        h.update(params_bytes);
+        h.update(&(inputs as u32).to_le_bytes());
+        KeyBuilder(h)
+    }
+
+    /// Row 6 for one input, in declared order.
+    pub fn input(&mut self, name: &str, digests: impl ExactSizeIterator<Item = Digest>) {
+        put_str(&mut self.0, name);
+        self.0.update(&(digests.len() as u32).to_le_bytes());
         for d in digests {
-            h.update(&d.0);
+            self.0.update(&d.0);
         }
     }
-    Digest(*h.finalize().as_bytes())
+
+    pub fn finish(self) -> Digest {
+        Digest(*self.0.finalize().as_bytes())
+    }
 }
 
 fn put_str(h: &mut blake3::Hasher, s: &str) {
