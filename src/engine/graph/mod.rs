@@ -444,7 +444,7 @@ impl Graph {
         }
 
         // Topological order; on a cycle, petgraph's Tarjan SCC names every node on it.
-        let order = match kahn(&nodes) {
+        let (order, consumers) = match kahn(&nodes) {
             Some(o) => o,
             None => {
                 let mut pg: DiGraph<(), ()> = DiGraph::with_capacity(nodes.len(), nodes.len());
@@ -475,7 +475,9 @@ impl Graph {
                 ));
             }
         };
-        Ok(Graph::reorder(path, gf.graph, nodes, index, order))
+        Ok(Graph::reorder(
+            path, gf.graph, nodes, index, order, consumers,
+        ))
     }
 
     /// Renumbers nodes into topological order and builds the dependant lists.
@@ -485,11 +487,19 @@ impl Graph {
         nodes: Vec<Node>,
         mut by_path: PathIndex,
         order: Vec<NodeId>,
+        consumers: Vec<Vec<NodeId>>,
     ) -> Graph {
-        // Declaration order is usually topological already: then nothing moves.
-        let out: Vec<Node> = if order.iter().enumerate().all(|(new, &old)| new == old) {
-            nodes
+        // Declaration order is usually topological already: then nothing moves, and the
+        // dependants are Kahn's consumer lists (ascending) without repeats.
+        let identity = order.iter().enumerate().all(|(new, &old)| new == old);
+        let (out, dependants) = if identity {
+            let mut dependants = consumers;
+            for d in &mut dependants {
+                d.dedup();
+            }
+            (nodes, dependants)
         } else {
+            drop(consumers);
             let mut new_id = vec![0usize; nodes.len()];
             for (new, &old) in order.iter().enumerate() {
                 new_id[old] = new;
@@ -506,22 +516,22 @@ impl Graph {
                 out.push(n);
             }
             by_path.renumber(&new_id);
-            out
-        };
-        let mut dependants = vec![Vec::new(); out.len()];
-        for (i, n) in out.iter().enumerate() {
-            for b in &n.inputs {
-                for &(p, _) in &b.sources {
-                    if dependants[p].last() != Some(&i) {
-                        dependants[p].push(i);
+            let mut dependants = vec![Vec::new(); out.len()];
+            for (i, n) in out.iter().enumerate() {
+                for b in &n.inputs {
+                    for &(p, _) in &b.sources {
+                        if dependants[p].last() != Some(&i) {
+                            dependants[p].push(i);
+                        }
                     }
                 }
             }
-        }
-        for d in &mut dependants {
-            d.sort_unstable();
-            d.dedup();
-        }
+            for d in &mut dependants {
+                d.sort_unstable();
+                d.dedup();
+            }
+            (out, dependants)
+        };
         let gname = meta.name.unwrap_or_else(|| {
             path.file_stem()
                 .map(|s| s.to_string_lossy().to_string())
@@ -558,7 +568,8 @@ impl Graph {
 
 /// Topological order that keeps declaration order where the edges allow (Kahn, FIFO);
 /// `None` if there is a cycle.
-fn kahn(nodes: &[Node]) -> Option<Vec<NodeId>> {
+/// Also returns each node's consumers (ascending, a consumer once per edge).
+fn kahn(nodes: &[Node]) -> Option<(Vec<NodeId>, Vec<Vec<NodeId>>)> {
     let n = nodes.len();
     let mut indeg = vec![0u32; n];
     let mut consumers: Vec<Vec<NodeId>> = vec![Vec::new(); n];
@@ -581,7 +592,7 @@ fn kahn(nodes: &[Node]) -> Option<Vec<NodeId>> {
             }
         }
     }
-    (order.len() == n).then_some(order)
+    (order.len() == n).then_some((order, consumers))
 }
 
 /// Every path with its node, sorted (for glob matches, which list in path order).
