@@ -59,6 +59,7 @@ pub(crate) fn skip_drop<T>(big: T) {
 /// Loads and validates the graph while another thread opens the store: the two are
 /// independent and each took about a second at 700k nodes. A refused graph file is reported
 /// first, as if the store had not been opened (the opener is left to the process exit).
+#[allow(clippy::result_large_err)]
 pub(crate) fn graph_and_store<S: Send + 'static>(
     graph: &std::path::Path,
     open: impl FnOnce() -> Result<S, crate::engine::store::StoreError> + Send + 'static,

@@ -42,7 +42,7 @@ impl Observer for Progress {
                     msg.push('\n');
                 }
             }
-            self.bar.println(msg.trim_end().to_string());
+            self.bar.println(msg.trim_end());
         }
     }
 }

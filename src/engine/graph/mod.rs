@@ -616,7 +616,7 @@ struct Binder<'p> {
 
 impl<'p> Binder<'p> {
     /// Node `i`'s inputs in the stage's declared order; `built` holds nodes `0..i`.
-    #[allow(clippy::too_many_arguments)]
+    #[allow(clippy::too_many_arguments, clippy::result_large_err)]
     fn bind(
         &mut self,
         err: &ErrFn<'_>,
@@ -759,7 +759,7 @@ impl<'p> Binder<'p> {
 }
 
 /// Index of the output of producer `p` that input `name` of node `i` takes, type-checked.
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments, clippy::result_large_err)]
 fn resolve_output(
     err: &ErrFn<'_>,
     paths: &[String],

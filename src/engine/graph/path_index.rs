@@ -82,7 +82,7 @@ mod tests {
     #[test]
     fn colliding_hashes_still_resolve() {
         // Force a collision by hand: put a second path under an occupied hash.
-        let paths = vec!["a".to_string(), "b".to_string()];
+        let paths = ["a".to_string(), "b".to_string()];
         let mut ix = PathIndex::build(&paths[..1]).unwrap();
         ix.collided.insert("b".into(), 1);
         ix.by_hash.insert(hash("b"), 0); // "b"'s hash now points at "a"
