@@ -7,8 +7,9 @@
 //! 3. `one_change_7001`: parse the graph with one design's s4 `salt` changed, open, run:
 //!    exactly s4..s7 of that design execute (asserted every iteration).
 //! 4. `construct_700k` / `noop_plan_700k`: parse + expand + validate 100,000 designs x 7, and
-//!    `status::plan` against a store holding the whole study (the cold run is setup). Peak
-//!    RSS (VmHWM, reset through /proc/self/clear_refs) is printed. Targets < 3 s, < 1 GB.
+//!    `status::plan` against a store holding the whole study (the cold run is setup, run by
+//!    the `dag` binary in its own process). Peak RSS (VmHWM, reset through
+//!    /proc/self/clear_refs) is printed. Targets < 3 s, < 1 GB.
 //! 5. `command_cold_701`: cold run of the `command` study (`touch out`) scaled to 100
 //!    designs; per-node overhead = median / 701 (Snakemake: 57 ms/job).
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
@@ -223,20 +224,29 @@ fn large_setup() -> Large {
         peak_rss_mib(),
         before
     );
+    // The cold run goes through the `dag` binary, in its own process, so that the memory it
+    // frees (and the allocator keeps) does not inflate the peak measured for the check below.
     let dir = tempdir();
+    let file = dir.path().join("synthetic-100000x7.toml");
+    std::fs::write(&file, &text).expect("graph file");
     let t = Instant::now();
-    {
-        let mut store = Store::open_writer(dir.path(), false, false).expect("store");
-        assert_eq!(executed(&run(&graph, &mut store)), 700_001);
-    }
+    let ok = std::process::Command::new(env!("CARGO_BIN_EXE_dag"))
+        .arg("run")
+        .arg(&file)
+        .arg("--store")
+        .arg(dir.path().join("store"))
+        .args(["--no-fsync", "-q"])
+        .status()
+        .expect("dag run");
+    assert!(ok.success(), "cold run of the 700k study failed");
     println!(
-        "setup: cold run of 700,001 fold nodes took {:.1} s",
+        "setup: cold run of 700,001 fold nodes (dag run) took {:.1} s",
         t.elapsed().as_secs_f64()
     );
     reset_peak_rss();
     let before = peak_rss_mib();
     let t = Instant::now();
-    let store = Store::open_reader(dir.path()).expect("store");
+    let store = Store::open_reader(&dir.path().join("store")).expect("store");
     let st = plan(&graph, &store.actions);
     println!(
         "noop_plan_700k: first check {:.2} s, log {:.0} MiB, peak RSS {:.0} MiB (graph alone: {:.0} MiB)",
@@ -263,7 +273,7 @@ fn large(c: &mut Criterion) {
     g.bench_function("noop_plan_700k", |b| {
         let l = state.get_or_insert_with(large_setup);
         b.iter(|| {
-            let store = Store::open_reader(l.dir.path()).expect("store");
+            let store = Store::open_reader(&l.dir.path().join("store")).expect("store");
             let st = plan(&l.graph, &store.actions);
             assert_eq!(counts(&st).0, 700_001);
         })
