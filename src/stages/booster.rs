@@ -50,7 +50,8 @@ impl Stage for BenchStage {
     }
     fn check(&self, params: &Params) -> Result<(), ParamError> {
         let s: BenchSettings = settings(params, &[])?;
-        s.validate().map_err(|e| ParamError::new(e.field, format!("{} is refused: {}", e.value, e.reason)))
+        s.validate()
+            .map_err(|e| ParamError::new(e.field, format!("{} is refused: {}", e.value, e.reason)))
     }
     fn run(&self, _: &StageCtx<'_>, params: &Params, _: &Inputs) -> Result<Outputs, StageError> {
         let s: BenchSettings = settings_at_run(params, &[])?;
@@ -97,7 +98,8 @@ impl Stage for BoosterStage {
     }
     fn check(&self, params: &Params) -> Result<(), ParamError> {
         let s: BoosterSettings = settings(params, &[])?;
-        s.validate().map_err(|e| ParamError::new(e.field, format!("{} is refused: {}", e.value, e.reason)))
+        s.validate()
+            .map_err(|e| ParamError::new(e.field, format!("{} is refused: {}", e.value, e.reason)))
     }
     fn run(
         &self,
