@@ -355,3 +355,15 @@ fn defaults_for_an_unknown_stage_kind() {
         )
     );
 }
+
+#[test]
+fn empty_fan_out_list() {
+    let e =
+        refused("[[node]]\npath = \"d{d}\"\nstage = \"text\"\nfor = { d = { range = [3, 3] } }\n");
+    assert!(
+        e.starts_with("dag: error: graph.toml:1: node d{d}: for.d: range [3, 3] is empty"),
+        "{e}"
+    );
+    let e = refused("[vars]\nd = []\n[[node]]\npath = \"d{d}\"\nstage = \"text\"\nfor = [\"d\"]\n");
+    assert!(e.contains("var d: the list is empty"), "{e}");
+}

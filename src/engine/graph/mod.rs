@@ -864,12 +864,17 @@ fn order_cycle(ids: &[NodeId], nodes: &[Node]) -> Vec<NodeId> {
 
 fn expand_list(l: &ListDecl) -> Result<Vec<toml::Value>, String> {
     match l {
+        // An empty fan-out would silently drop every node of its template (a typo such as
+        // `range = [30, 30]`): refused like any other bad list.
         ListDecl::Range { range: [a, b] } => {
-            if b < a {
-                return Err(format!("range [{a}, {b}] is empty: end must be >= start"));
+            if b <= a {
+                return Err(format!(
+                    "range [{a}, {b}] is empty (end is exclusive and must be > start)"
+                ));
             }
             Ok((*a..*b).map(toml::Value::Integer).collect())
         }
+        ListDecl::Values(v) if v.is_empty() => Err("the list is empty".to_string()),
         ListDecl::Values(v) => Ok(v.clone()),
     }
 }
