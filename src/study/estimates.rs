@@ -85,7 +85,7 @@ pub struct WideWindow {
 pub struct ShoulderWindow {
     /// Anterior/posterior range, mm.
     pub x_mm: Interval,
-    /// Lateral spacing range between the two guides, mm.
+    /// Lateral offset range of each guide from the centreline, mm.
     pub y_mm: Interval,
 }
 

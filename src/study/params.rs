@@ -136,9 +136,11 @@ pub struct Design {
     /// 19: shoulder guide anterior/posterior position, mm, seatback frame; 0.0 for backless
     /// (not applicable, Appendix B: a backless flexible guide sits directly over the shoulder).
     pub shoulder_guide_x_mm: f64,
-    /// 20: shoulder guide lateral/medial position, mm, seatback frame: the SPACING between the
-    /// left and right guide centres (half of it is the offset from the centreline; our reading
-    /// of Fig. 3 points 9-16, consistent with cushion breadth being a spacing); 0.0 for backless.
+    /// 20: shoulder guide lateral/medial position, mm, seatback frame: the lateral offset of
+    /// each guide from the centreline (the booster's seatback width is twice it; paper
+    /// Methods: "the width of the seatback was determined by the distance between the
+    /// shoulder belt guides"). Read as an offset, not a spacing: a 100.7 mm spacing would put
+    /// both guides on the neck of a 6-year-old; 0.0 for backless.
     pub shoulder_guide_y_mm: f64,
     /// Lap belt anchor location.
     pub lap_anchor: LapAnchor,
@@ -216,7 +218,7 @@ pub mod table_ii {
     pub const LAP_GUIDE_Z_MM: Interval = Interval::new(-3.9, 87.2);
     /// 19: shoulder guide anterior/posterior position, mm.
     pub const SHOULDER_GUIDE_X_MM: Interval = Interval::new(-71.0, 74.2);
-    /// 20: shoulder guide lateral/medial position (spacing), mm.
+    /// 20: shoulder guide lateral/medial position (offset from the centreline), mm.
     pub const SHOULDER_GUIDE_Y_MM: Interval = Interval::new(100.7, 264.0);
 }
 
@@ -262,7 +264,7 @@ pub struct ParamSpace {
     pub shoulder_guide_type_backless: Vec<ShoulderGuide>,
     /// 19: shoulder guide x, mm, seatback frame (Table II).
     pub shoulder_guide_x_mm: Interval,
-    /// 20: shoulder guide y (spacing), mm, seatback frame (Table II).
+    /// 20: shoulder guide y (offset from the centreline), mm, seatback frame (Table II).
     pub shoulder_guide_y_mm: Interval,
     /// Lap anchor levels (paper: IIHS forward, aft).
     pub lap_anchor: Vec<LapAnchor>,
