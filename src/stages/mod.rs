@@ -7,6 +7,7 @@ pub mod booster;
 mod files;
 pub mod occupant;
 pub mod study;
+pub mod table;
 pub mod verdict;
 
 use crate::engine::stage::Registry;
@@ -22,5 +23,6 @@ pub fn registry() -> Registry {
     r.register(Arc::new(occupant::OccupantStage));
     r.register(Arc::new(occupant::SeedStage));
     r.register(Arc::new(occupant::PositionStage));
+    r.register(Arc::new(table::TableStage));
     r
 }

@@ -1,0 +1,212 @@
+//! The study table: one row per design with what each pipeline step made of it (built or
+//! rejected and why, mass, chosen seed, PSIS gap, Table A2 steps), as JSON and CSV.
+use super::adapt::{input_list, output, show_json};
+use super::booster::BOOSTER;
+use super::occupant::{PLACEMENT, Positioned};
+use super::study::DESIGN;
+use super::verdict::Verdict;
+use crate::booster::Booster;
+use crate::engine::Params;
+use crate::engine::stage::{
+    InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
+};
+use crate::export::csv::CsvWriter;
+use crate::study::Design;
+use serde::{Deserialize, Serialize};
+
+/// Artifact type of the study table.
+pub const STUDY_TABLE: &str = "study-table";
+
+/// One design's row.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Row {
+    pub design: u32,
+    pub booster_type: String,
+    pub lap_anchor: String,
+    pub posture: String,
+    /// `built`, or `rejected: <check>`.
+    pub booster: String,
+    pub mass_kg: Option<f64>,
+    /// `placed`, `rejected: <check>` or `not run`.
+    pub position: String,
+    pub seed_recline_index: Option<u32>,
+    pub seed_extension_index: Option<u32>,
+    pub psis_gap_mm: Option<f64>,
+    /// Table A2 step ids that acted, e.g. `1 2a 3b 5a`.
+    pub steps: String,
+    /// The first rejection's detail, if any.
+    pub reason: String,
+}
+
+/// The whole table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StudyTable {
+    pub rows: Vec<Row>,
+}
+
+fn name<T: Serialize>(v: &T) -> String {
+    serde_json::to_value(v)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
+/// Builds the rows; the three lists are aligned by design (the graph binds them by glob,
+/// which sorts by path).
+pub fn rows(
+    designs: &[Design],
+    boosters: &[Verdict<Booster>],
+    positions: &[Verdict<Positioned>],
+) -> Vec<Row> {
+    designs
+        .iter()
+        .zip(boosters)
+        .zip(positions)
+        .map(|((d, b), p)| {
+            let mut row = Row {
+                design: d.index,
+                booster_type: name(&d.booster_type),
+                lap_anchor: name(&d.lap_anchor),
+                posture: name(&d.posture),
+                booster: "built".into(),
+                mass_kg: None,
+                position: "placed".into(),
+                seed_recline_index: None,
+                seed_extension_index: None,
+                psis_gap_mm: None,
+                steps: String::new(),
+                reason: String::new(),
+            };
+            match b {
+                Verdict::Ok(b) => row.mass_kg = Some(b.mass_kg),
+                Verdict::Rejected(r) => {
+                    row.booster = format!("rejected: {}", r.check);
+                    row.reason = r.detail.clone();
+                }
+            }
+            match p {
+                Verdict::Ok(p) => {
+                    row.seed_recline_index = Some(p.placement.recline_index as u32);
+                    row.seed_extension_index = Some(p.placement.extension_index as u32);
+                    row.psis_gap_mm = Some(p.placement.psis_gap_mm);
+                    let ids: Vec<&str> = p
+                        .placement
+                        .steps_acted
+                        .iter()
+                        .map(|s| s.table_a2_id())
+                        .collect();
+                    row.steps = ids.join(" ");
+                }
+                Verdict::Rejected(r) if r.stage == "position" => {
+                    row.position = format!("rejected: {}", r.check);
+                    row.reason = r.detail.clone();
+                }
+                Verdict::Rejected(_) => row.position = "not run".into(),
+            }
+            row
+        })
+        .collect()
+}
+
+/// The table as CSV.
+pub fn csv(t: &StudyTable) -> Result<String, String> {
+    let mut w = CsvWriter::new(&[
+        "design",
+        "booster_type",
+        "lap_anchor",
+        "posture",
+        "booster",
+        "mass_kg",
+        "position",
+        "seed_recline_index",
+        "seed_extension_index",
+        "psis_gap_mm",
+        "steps",
+        "reason",
+    ]);
+    let opt = |v: Option<f64>| v.map(|x| format!("{x:.3}")).unwrap_or_default();
+    let opt_u = |v: Option<u32>| v.map(|x| x.to_string()).unwrap_or_default();
+    for r in &t.rows {
+        w.row(&[
+            r.design.to_string(),
+            r.booster_type.clone(),
+            r.lap_anchor.clone(),
+            r.posture.clone(),
+            r.booster.clone(),
+            opt(r.mass_kg),
+            r.position.clone(),
+            opt_u(r.seed_recline_index),
+            opt_u(r.seed_extension_index),
+            opt(r.psis_gap_mm),
+            r.steps.clone(),
+            r.reason.clone(),
+        ])
+        .map_err(|e| e.to_string())?;
+    }
+    Ok(w.finish())
+}
+
+/// Collects every design's verdicts into the study table.
+pub struct TableStage;
+
+impl Stage for TableStage {
+    fn name(&self) -> &str {
+        "study-table"
+    }
+    fn version(&self) -> u32 {
+        1
+    }
+    fn describe(&self) -> &str {
+        "study table: one row per design (booster built/rejected, mass, seed, PSIS gap, steps)"
+    }
+    fn inputs(&self, _: &Params) -> Vec<InputSpec> {
+        vec![
+            InputSpec::many("designs", DESIGN),
+            InputSpec::many("boosters", BOOSTER),
+            InputSpec::many("positions", PLACEMENT),
+        ]
+    }
+    fn outputs(&self, _: &Params) -> Vec<OutputSpec> {
+        vec![OutputSpec::new("table", STUDY_TABLE)]
+    }
+    fn check(&self, params: &Params) -> Result<(), ParamError> {
+        match params.0.keys().next() {
+            Some(k) => Err(ParamError::new(k, "study-table takes no parameters")),
+            None => Ok(()),
+        }
+    }
+    fn run(&self, _: &StageCtx<'_>, _: &Params, inputs: &Inputs) -> Result<Outputs, StageError> {
+        let designs: Vec<Design> = input_list(inputs, "designs")?;
+        let boosters: Vec<Verdict<Booster>> = input_list(inputs, "boosters")?;
+        let positions: Vec<Verdict<Positioned>> = input_list(inputs, "positions")?;
+        if designs.len() != boosters.len() || designs.len() != positions.len() {
+            return Err(StageError::msg(format!(
+                "inputs are not aligned: {} designs, {} boosters, {} positions (bind them with matching globs)",
+                designs.len(),
+                boosters.len(),
+                positions.len()
+            )));
+        }
+        let t = StudyTable {
+            rows: rows(&designs, &boosters, &positions),
+        };
+        Ok(Outputs::new(vec![output(&t)]))
+    }
+    fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
+        show_json::<StudyTable>(payload)
+    }
+    fn export(
+        &self,
+        node: &str,
+        _: &Params,
+        outputs: &[(String, Vec<u8>)],
+        _: &Inputs,
+        dir: &std::path::Path,
+    ) -> Result<Vec<std::path::PathBuf>, StageError> {
+        let t: StudyTable = crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
+        let text = csv(&t).map_err(StageError::msg)?;
+        let p = dir.join(format!("{}.csv", node.replace('/', "_")));
+        std::fs::write(&p, text).map_err(|e| StageError::msg(format!("{}: {e}", p.display())))?;
+        Ok(vec![p])
+    }
+}
