@@ -57,7 +57,7 @@ fn explain_and_status_report_the_causal_chain() {
     assert_eq!(x["status"], "executed");
     let why = x["why"][0].as_str().unwrap();
     assert!(
-        why.starts_with("input in changed 2 items -> 2 items (from 2 producers)"),
+        why == "input in changed 2 items -> 2 items (from mid)",
         "{why}"
     );
     let up = x["upstream"].as_array().unwrap();

@@ -167,9 +167,21 @@ pub fn dirty_reasons(
                     .iter()
                     .map(|&(p, _)| graph.nodes[p].path.as_str())
                     .collect();
-                let producer = match producers.as_slice() {
+                // Name the producers whose item changed (all of them if the list changed length).
+                let changed: Vec<&str> = if d.len() == old.digests.len() {
+                    producers
+                        .iter()
+                        .zip(d.iter().zip(&old.digests))
+                        .filter(|(_, (a, b))| a != b)
+                        .map(|(p, _)| *p)
+                        .collect()
+                } else {
+                    producers.clone()
+                };
+                let producer = match changed.as_slice() {
                     [one] => one.to_string(),
-                    many => format!("{} producers", many.len()),
+                    [first, rest @ ..] => format!("{first} and {} more", rest.len()),
+                    [] => format!("{} producers", producers.len()),
                 };
                 why.push(DirtyReason::InputChanged {
                     input: b.name.clone(),
