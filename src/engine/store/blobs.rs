@@ -1,5 +1,6 @@
 //! Content-addressed blob files, sharded `blobs/ab/cdef…` by payload digest, in the envelope
-//! of [`crate::engine::codec`]. Every read verifies; a corrupt blob is removed and reported.
+//! of [`crate::engine::codec`]. Every read verifies; a corrupt blob is reported, and removed
+//! when the reader holds the store lock.
 use super::atomic::write_atomic;
 use crate::engine::codec::{envelope, open_envelope};
 use crate::engine::digest::Digest;
@@ -11,7 +12,9 @@ use std::path::{Path, PathBuf};
 pub enum BlobError {
     #[error("blob {digest} is missing")]
     Missing { digest: String },
-    #[error("blob {digest} is corrupt ({detail}); removed so that it is recomputed")]
+    #[error(
+        "blob {digest} is corrupt ({detail}); `dag cache verify`, or the next run that reads it, drops it and recomputes its producer"
+    )]
     Corrupt { digest: String, detail: String },
     #[error("blob {digest}: {source}")]
     Io { digest: String, source: io::Error },
@@ -22,14 +25,26 @@ pub struct Blobs {
     dir: PathBuf,
     tmp: PathBuf,
     durable: bool,
+    /// Only the lock holder removes a corrupt blob; readers (`show`, `export`) just report it.
+    writer: bool,
 }
 
 impl Blobs {
+    /// The blobs of a store opened by its writer (corrupt blobs are removed when read).
     pub fn new(root: &Path, durable: bool) -> Blobs {
         Blobs {
             dir: root.join("blobs"),
             tmp: root.join("tmp"),
             durable,
+            writer: true,
+        }
+    }
+
+    /// The blobs of a store opened without the lock: reads verify but never delete.
+    pub fn read_only(root: &Path) -> Blobs {
+        Blobs {
+            writer: false,
+            ..Blobs::new(root, false)
         }
     }
 
@@ -64,7 +79,9 @@ impl Blobs {
             }
         };
         open_envelope(&bytes, d).map_err(|detail| {
-            let _ = std::fs::remove_file(&path);
+            if self.writer {
+                let _ = std::fs::remove_file(&path);
+            }
             BlobError::Corrupt {
                 digest: d.hex(),
                 detail,

@@ -77,7 +77,7 @@ impl Store {
         })?;
         Ok(Store {
             root: root.to_path_buf(),
-            blobs: Blobs::new(root, false),
+            blobs: Blobs::read_only(root),
             actions,
             _lock: None,
         })
