@@ -44,8 +44,7 @@ fn gc_keeps_latest_results_and_drops_superseded() {
 
     let dry = env.dag(&["gc", "--dry-run"]).output().unwrap();
     assert!(
-        String::from_utf8_lossy(&dry.stdout)
-            .contains("would drop 2 superseded actions and 1 blobs"),
+        String::from_utf8_lossy(&dry.stdout).contains("would drop 2 superseded actions, 1 blobs"),
         "{}",
         String::from_utf8_lossy(&dry.stdout)
     );
@@ -66,4 +65,20 @@ fn gc_keeps_latest_results_and_drops_superseded() {
 
     env.write(&graph("a"));
     assert_eq!(env.run_ok(), set(&["big", "use"]));
+}
+
+#[test]
+fn gc_keeps_only_the_newest_run_records() {
+    let env = Env::new(&graph("1"));
+    for _ in 0..3 {
+        env.run_ok();
+    }
+    let runs = || std::fs::read_dir(env.store.join("runs")).unwrap().count();
+    assert_eq!(runs(), 3);
+    let out = env.dag(&["gc", "--keep-runs", "1"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&out.stdout).contains("2 old run records"));
+    assert_eq!(runs(), 1);
+    // explain still knows the newest run, and nothing was lost.
+    assert_eq!(env.explain("big")["status"], "cached");
+    assert!(env.run_ok().is_empty());
 }

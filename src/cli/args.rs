@@ -131,6 +131,9 @@ pub struct GcArgs {
     /// Only report what would be removed.
     #[arg(long)]
     pub dry_run: bool,
+    /// Run records to keep (the newest), so `explain` still knows recent runs.
+    #[arg(long, default_value_t = 100)]
+    pub keep_runs: usize,
 }
 
 #[derive(Args)]

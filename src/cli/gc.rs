@@ -37,12 +37,21 @@ pub fn gc(a: GcArgs) -> Result<i32, CliError> {
             .entries()
             .filter(|(k, _)| keep.contains(k))
             .count();
+    let runs = store.run_ids();
+    let old_runs = &runs[..runs.len().saturating_sub(a.keep_runs)];
     if a.dry_run {
         emit(&format!(
-            "would drop {stale} superseded actions and {} blobs ({dead_bytes} bytes)\n",
-            dead.len()
+            "would drop {stale} superseded actions, {} blobs ({dead_bytes} bytes) and {} old run records\n",
+            dead.len(),
+            old_runs.len()
         ));
         return Ok(exit::OK);
+    }
+    let mut runs_removed = 0;
+    for id in old_runs {
+        if store.remove_run(id).is_ok() {
+            runs_removed += 1;
+        }
     }
     let before = store.actions.bytes();
     let root = store.root.clone();
@@ -57,7 +66,7 @@ pub fn gc(a: GcArgs) -> Result<i32, CliError> {
         }
     }
     emit(&format!(
-        "kept {kept} actions, dropped {dropped}; actions.log {before} -> {} bytes; removed {removed} blobs ({dead_bytes} bytes)\n",
+        "kept {kept} actions, dropped {dropped}; actions.log {before} -> {} bytes; removed {removed} blobs ({dead_bytes} bytes) and {runs_removed} old run records\n",
         store.actions.bytes()
     ));
     Ok(exit::OK)

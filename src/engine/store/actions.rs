@@ -449,6 +449,9 @@ impl ActionLog {
         let mut dropped = 0;
         let mut keys: Vec<_> = self.index.keys().copied().collect();
         keys.sort();
+        // The node each kept action frame names itself (no alias frame needed for it).
+        let mut own_path: std::collections::HashMap<Digest, String> =
+            std::collections::HashMap::new();
         for key in keys {
             let e = &self.index[&key];
             if !keep(&key) {
@@ -484,10 +487,11 @@ impl ActionLog {
             })
             .map_err(io::Error::other)?;
             out.extend_from_slice(&frame(KIND_ACTION, &body));
+            own_path.insert(key, rec.node.clone());
             kept += 1;
         }
         for (path, key) in &self.by_path {
-            if self.index.contains_key(key) && keep(key) {
+            if own_path.get(key).is_some_and(|p| p.as_str() != &**path) {
                 let body = postcard::to_allocvec(&AliasFrame { key: *key, path })
                     .map_err(io::Error::other)?;
                 out.extend_from_slice(&frame(KIND_ALIAS, &body));

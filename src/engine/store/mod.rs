@@ -133,6 +133,11 @@ impl Store {
         ids
     }
 
+    /// Deletes a run record (for `gc`).
+    pub fn remove_run(&self, id: &str) -> io::Result<()> {
+        std::fs::remove_file(self.runs_dir().join(format!("{id}.json")))
+    }
+
     /// Loads a run record by id.
     pub fn run(&self, id: &str) -> Option<RunRecord> {
         let bytes = std::fs::read(self.runs_dir().join(format!("{id}.json"))).ok()?;
