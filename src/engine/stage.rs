@@ -197,7 +197,8 @@ pub trait Stage: Send + Sync {
             Err(_) => serde_json::json!({ "bytes": payload.len() }),
         }
     }
-    /// Writes exchange files (decks, VTK, CSV, SVG) for `dag export`; default: raw payloads.
+    /// Writes exchange files (decks, VTK, CSV, SVG) for `dag export`; default: each output
+    /// as the JSON that `show` renders (`<node>.<output>.json`).
     fn export(
         &self,
         node: &str,
@@ -209,8 +210,9 @@ pub trait Stage: Send + Sync {
         let _ = (params, inputs);
         let mut written = Vec::new();
         for (name, bytes) in outputs {
-            let p = dir.join(format!("{}.{name}.bin", node.replace('/', "_")));
-            std::fs::write(&p, bytes)
+            let p = dir.join(format!("{}.{name}.json", node.replace('/', "_")));
+            let text = serde_json::to_string_pretty(&self.show(name, bytes)).unwrap_or_default();
+            std::fs::write(&p, text + "\n")
                 .map_err(|e| StageError::msg(format!("{}: {e}", p.display())))?;
             written.push(p);
         }

@@ -128,6 +128,29 @@ impl Stage for Command {
             _ => Ok(()),
         }
     }
+    /// The declared output files themselves, under their own names in `<node>/`.
+    fn export(
+        &self,
+        node: &str,
+        _: &Params,
+        outputs: &[(String, Vec<u8>)],
+        _: &Inputs,
+        dir: &std::path::Path,
+    ) -> Result<Vec<std::path::PathBuf>, StageError> {
+        let base = dir.join(node.replace('/', "_"));
+        let mut written = Vec::new();
+        for (name, bytes) in outputs {
+            let p = base.join(name);
+            if let Some(parent) = p.parent() {
+                std::fs::create_dir_all(parent)
+                    .map_err(|e| StageError::msg(format!("{}: {e}", parent.display())))?;
+            }
+            std::fs::write(&p, bytes)
+                .map_err(|e| StageError::msg(format!("{}: {e}", p.display())))?;
+            written.push(p);
+        }
+        Ok(written)
+    }
     fn run(
         &self,
         ctx: &StageCtx<'_>,
