@@ -114,7 +114,23 @@ pub fn execute(
     };
     let started_unix_ms = unix_ms();
     let t0 = Instant::now();
-    let result = node.stage.run(&ctx, &node.params(), &inputs);
+    // A panicking stage fails its node (with the panic message) instead of taking the
+    // worker thread, and with it the whole run, down.
+    let params = node.params();
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        node.stage.run(&ctx, &params, &inputs)
+    }))
+    .unwrap_or_else(|panic| {
+        let msg = panic
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| panic.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic payload".into());
+        Err(crate::engine::stage::StageError::msg(format!(
+            "stage {} panicked: {msg} (a bug: please report it with this node's inputs)",
+            node.stage.name()
+        )))
+    });
     let duration_ms = t0.elapsed().as_secs_f64() * 1e3;
     let out = match result {
         Ok(o) => o,
