@@ -101,13 +101,15 @@ impl Store {
     }
 
     /// Writes a run record under `runs/`.
+    /// Atomic (temp file + rename) but not fsynced: a run record is a summary of what the
+    /// action log already holds durably, and two fsyncs per run are most of a no-op rerun.
     pub fn put_run(&self, run: &RunRecord) -> io::Result<()> {
         let bytes = serde_json::to_vec_pretty(run).map_err(io::Error::other)?;
         atomic::write_atomic(
             &self.root.join("tmp"),
             &self.runs_dir().join(format!("{}.json", run.run_id)),
             &bytes,
-            true,
+            false,
         )
     }
 
