@@ -208,16 +208,35 @@ pub trait Stage: Send + Sync {
         dir: &Path,
     ) -> Result<Vec<PathBuf>, StageError> {
         let _ = (params, inputs);
-        let mut written = Vec::new();
-        for (name, bytes) in outputs {
-            let p = dir.join(format!("{}.{name}.json", node.replace('/', "_")));
-            let text = serde_json::to_string_pretty(&self.show(name, bytes)).unwrap_or_default();
-            std::fs::write(&p, text + "\n")
-                .map_err(|e| StageError::msg(format!("{}: {e}", p.display())))?;
-            written.push(p);
-        }
-        Ok(written)
+        outputs
+            .iter()
+            .map(|(name, bytes)| {
+                let text =
+                    serde_json::to_string_pretty(&self.show(name, bytes)).unwrap_or_default();
+                write_export(
+                    dir,
+                    &format!("{}.{name}.json", export_stem(node)),
+                    (text + "\n").as_bytes(),
+                )
+            })
+            .collect()
     }
+}
+
+/// File-name stem of a node's exports: `design-0007/booster` -> `design-0007_booster`.
+pub fn export_stem(node: &str) -> String {
+    node.replace('/', "_")
+}
+
+/// Writes one export file `dir/name` (parent directories created); the error names the path.
+pub fn write_export(dir: &Path, name: &str, bytes: &[u8]) -> Result<PathBuf, StageError> {
+    let p = dir.join(name);
+    let err = |e: std::io::Error, at: &Path| StageError::msg(format!("{}: {e}", at.display()));
+    if let Some(parent) = p.parent() {
+        std::fs::create_dir_all(parent).map_err(|e| err(e, parent))?;
+    }
+    std::fs::write(&p, bytes).map_err(|e| err(e, &p))?;
+    Ok(p)
 }
 
 /// Stage kinds by name.

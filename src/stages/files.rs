@@ -8,15 +8,10 @@ use crate::occupant::OccupantModel;
 use crate::occupant::export::{svg_placement, transform_deck, vtk};
 use std::path::{Path, PathBuf};
 
-/// `design-0007/booster` -> `design-0007_booster`.
-fn stem(node: &str) -> String {
-    node.replace('/', "_")
-}
+use crate::engine::stage::{export_stem as stem, write_export};
 
 fn write(dir: &Path, name: String, text: &str) -> Result<PathBuf, StageError> {
-    let p = dir.join(name);
-    std::fs::write(&p, text).map_err(|e| StageError::msg(format!("{}: {e}", p.display())))?;
-    Ok(p)
+    write_export(dir, &name, text.as_bytes())
 }
 
 /// Bench: keyword deck and VTK.

@@ -155,25 +155,28 @@ impl Stage for Sample {
     ) -> Result<Vec<std::path::PathBuf>, StageError> {
         let table: DesignTable =
             crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
-        let path = dir.join(format!("{}.designs.csv", node.replace('/', "_")));
-        std::fs::write(&path, designs_csv(&table.designs))
-            .map_err(|e| StageError::msg(format!("{}: {e}", path.display())))?;
-        Ok(vec![path])
+        let csv = designs_csv(&table.designs).map_err(StageError::msg)?;
+        let name = format!("{}.designs.csv", crate::engine::stage::export_stem(node));
+        Ok(vec![crate::engine::stage::write_export(
+            dir,
+            &name,
+            csv.as_bytes(),
+        )?])
     }
 }
 
-/// The design table as CSV, one row per design, columns named as the `Design` fields.
-pub fn designs_csv(designs: &[Design]) -> String {
+/// The design table as CSV (RFC 4180 quoting), one row per design, columns named as the
+/// `Design` fields.
+pub fn designs_csv(designs: &[Design]) -> Result<String, String> {
     let rows: Vec<serde_json::Value> = designs
         .iter()
         .map(|d| serde_json::to_value(d).unwrap_or_default())
         .collect();
     let Some(serde_json::Value::Object(first)) = rows.first() else {
-        return String::new();
+        return Ok(String::new());
     };
     let cols: Vec<String> = first.keys().cloned().collect();
-    let mut s = cols.join(",");
-    s.push('\n');
+    let mut w = crate::export::csv::CsvWriter::new(&cols);
     for r in &rows {
         let cells: Vec<String> = cols
             .iter()
@@ -182,10 +185,9 @@ pub fn designs_csv(designs: &[Design]) -> String {
                 v => v.to_string(),
             })
             .collect();
-        s.push_str(&cells.join(","));
-        s.push('\n');
+        w.row(&cells).map_err(|e| e.to_string())?;
     }
-    s
+    Ok(w.finish())
 }
 
 /// Fields of [`Design`] a graph file may override per design (all but `index`).

@@ -205,8 +205,11 @@ impl Stage for TableStage {
     ) -> Result<Vec<std::path::PathBuf>, StageError> {
         let t: StudyTable = crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
         let text = csv(&t).map_err(StageError::msg)?;
-        let p = dir.join(format!("{}.csv", node.replace('/', "_")));
-        std::fs::write(&p, text).map_err(|e| StageError::msg(format!("{}: {e}", p.display())))?;
-        Ok(vec![p])
+        let name = format!("{}.csv", crate::engine::stage::export_stem(node));
+        Ok(vec![crate::engine::stage::write_export(
+            dir,
+            &name,
+            text.as_bytes(),
+        )?])
     }
 }

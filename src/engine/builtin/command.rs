@@ -10,7 +10,8 @@
 //! the error shows the log's last lines.
 use crate::engine::params::{ParamValue, Params};
 use crate::engine::stage::{
-    InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
+    InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError, export_stem,
+    write_export,
 };
 use std::process::{Command as Proc, Stdio};
 use std::sync::atomic::Ordering;
@@ -137,19 +138,11 @@ impl Stage for Command {
         _: &Inputs,
         dir: &std::path::Path,
     ) -> Result<Vec<std::path::PathBuf>, StageError> {
-        let base = dir.join(node.replace('/', "_"));
-        let mut written = Vec::new();
-        for (name, bytes) in outputs {
-            let p = base.join(name);
-            if let Some(parent) = p.parent() {
-                std::fs::create_dir_all(parent)
-                    .map_err(|e| StageError::msg(format!("{}: {e}", parent.display())))?;
-            }
-            std::fs::write(&p, bytes)
-                .map_err(|e| StageError::msg(format!("{}: {e}", p.display())))?;
-            written.push(p);
-        }
-        Ok(written)
+        let base = dir.join(export_stem(node));
+        outputs
+            .iter()
+            .map(|(name, bytes)| write_export(&base, name, bytes))
+            .collect()
     }
     fn run(
         &self,
