@@ -5,7 +5,7 @@
 use dag::booster::export::booster_deck;
 use dag::booster::*;
 use dynars::deck::parse_deck;
-use dynars::validate::{Rule, Severity};
+mod readers;
 
 fn variants() -> Vec<BoosterSpec> {
     let r = demo::reference_spec();
@@ -46,25 +46,7 @@ fn booster_and_bench_decks_parse_clean() {
         let path = dir.path().join(format!("booster{k}.k"));
         std::fs::write(&path, &text).unwrap();
         let deck = parse_deck(&path).unwrap();
-        let report = deck.validate([
-            Rule::references_resolve_with_connectivity(),
-            Rule::duplicate_ids(),
-        ]);
-        let errors: Vec<String> = report
-            .findings
-            .iter()
-            .filter(|f| f.severity == Severity::Error)
-            .map(|f| {
-                format!(
-                    "{}:{} {} {}",
-                    f.file.display(),
-                    f.line,
-                    f.keyword,
-                    f.message
-                )
-            })
-            .take(10)
-            .collect();
+        let errors: Vec<String> = readers::deck::errors(&deck).into_iter().take(10).collect();
         assert!(
             errors.is_empty(),
             "variant {k}: dynars errors:\n{}",

@@ -6,7 +6,7 @@ use dag::export::keyword::{
     Contact, Deck, IdOffsets, MatSeatbelt, PrescribedMotion, Retractor, Slipring, TransformOp,
 };
 use dynars::deck::parse_deck;
-use dynars::validate::{Rule, Severity};
+mod readers;
 
 /// splitmix64: a deterministic source of awkward coordinates.
 fn splitmix(state: &mut u64) -> f64 {
@@ -220,25 +220,7 @@ fn dynars_reads_the_deck_clean_and_gets_the_mesh_back() {
 
     let deck = parse_deck(&main).unwrap();
     assert_eq!(deck.files.len(), 2, "the include was followed");
-    let report = deck.validate([
-        Rule::references_resolve_with_connectivity(),
-        Rule::duplicate_ids(),
-        Rule::include_missing(),
-    ]);
-    let errors: Vec<String> = report
-        .findings
-        .iter()
-        .filter(|f| f.severity == Severity::Error)
-        .map(|f| {
-            format!(
-                "{}:{} {} {}",
-                f.file.display(),
-                f.line,
-                f.keyword,
-                f.message
-            )
-        })
-        .collect();
+    let errors: Vec<String> = readers::deck::errors(&deck);
     assert!(
         errors.is_empty(),
         "dynars errors:\n{}\n\n{text}",

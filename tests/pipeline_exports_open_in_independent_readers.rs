@@ -7,7 +7,6 @@ mod pipeline;
 mod readers;
 use common::Env;
 use dynars::deck::parse_deck;
-use dynars::validate::{Rule, Severity};
 use pipeline::study_graph;
 use std::path::{Path, PathBuf};
 
@@ -30,25 +29,7 @@ fn export(env: &Env, node: &str, to: &Path) -> Vec<PathBuf> {
 
 fn deck_errors(path: &Path) -> Vec<String> {
     let deck = parse_deck(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let report = deck.validate([
-        Rule::references_resolve_with_connectivity(),
-        Rule::duplicate_ids(),
-        Rule::include_missing(),
-    ]);
-    report
-        .findings
-        .iter()
-        .filter(|f| f.severity == Severity::Error)
-        .map(|f| {
-            format!(
-                "{}:{} {} {}",
-                f.file.display(),
-                f.line,
-                f.keyword,
-                f.message
-            )
-        })
-        .collect()
+    readers::deck::errors(&deck)
 }
 
 fn check_file(p: &Path) {

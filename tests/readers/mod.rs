@@ -1,5 +1,6 @@
-//! Independent little readers used by several tests: an SVG/XML tag-balance checker and a
-//! legacy-VTK reader (no XML or VTK library is among the dependencies).
+//! Independent readers used by several tests: the `dynars` keyword-deck oracle's error
+//! findings, an SVG/XML tag-balance checker and a legacy-VTK reader (no XML or VTK library
+//! is among the dependencies).
 #![allow(dead_code)]
 
 pub mod svg {
@@ -166,5 +167,34 @@ pub mod vtk {
             }
         }
         r
+    }
+}
+
+pub mod deck {
+    use dynars::deck::Deck;
+    use dynars::validate::{Rule, Severity};
+
+    /// The oracle's error findings on a parsed deck (references resolve with connectivity,
+    /// no duplicate ids, includes present), one line each.
+    pub fn errors(deck: &Deck) -> Vec<String> {
+        let report = deck.validate([
+            Rule::references_resolve_with_connectivity(),
+            Rule::duplicate_ids(),
+            Rule::include_missing(),
+        ]);
+        report
+            .findings
+            .iter()
+            .filter(|f| f.severity == Severity::Error)
+            .map(|f| {
+                format!(
+                    "{}:{} {} {}",
+                    f.file.display(),
+                    f.line,
+                    f.keyword,
+                    f.message
+                )
+            })
+            .collect()
     }
 }
