@@ -163,9 +163,9 @@ impl Default for Retractor {
 #[serde(default, deny_unknown_fields)]
 pub struct BenchSettings {
     /// Seat pan (cushion top) angle from horizontal, front edge up, deg.
-    /// facts.md: updated FMVSS 213 bench "about 15 deg" [unverified].
+    /// facts.md: updated FMVSS 213 bench "about 15 deg" (unverified).
     pub cushion_angle_deg: f64,
-    /// Seatback angle from vertical, top aft, deg. facts.md: "about 20 deg" [unverified].
+    /// Seatback angle from vertical, top aft, deg. facts.md: "about 20 deg" (unverified).
     pub back_angle_deg: f64,
     /// Cushion top length from the bight to the front edge, mm. estimate: the FMVSS 213
     /// drawings are not in the text; the IIHS rig's 51 cm (facts.md, verified) is used.

@@ -10,6 +10,8 @@ pub mod digest;
 pub mod dirty;
 pub mod exec;
 pub mod fasthash;
+// A refused graph file builds one GraphError per run; boxing it would only move the size.
+#[allow(clippy::result_large_err)]
 pub mod graph;
 pub mod key;
 pub mod params;

@@ -81,7 +81,7 @@ pub enum Posture {
 }
 
 impl Posture {
-    /// Gap between PSIS and the (booster or bench) seatback in mm: 19 mm baseline [19],
+    /// Gap between PSIS and the (booster or bench) seatback in mm: 19 mm baseline (paper ref. 19),
     /// +25 mm moderate, +50 mm extreme slouch (paper, "HBM slouching posture").
     pub fn psis_gap_mm(self) -> f64 {
         match self {
