@@ -6,6 +6,7 @@ use super::{CliError, exit};
 use crate::engine::Store;
 use crate::engine::digest::Digest;
 use crate::engine::record::{ActionRecord, RunRecord};
+use crate::engine::settings::with_sources;
 use serde_json::{Value, json};
 use std::collections::BTreeSet;
 
@@ -45,6 +46,9 @@ fn record_json(store: &Store, run: Option<&RunRecord>, r: &ActionRecord) -> Valu
         "why": r.why.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
         "why_typed": r.why,
         "params": r.params.to_json(),
+        "settings": with_sources(&r.params, &r.given).iter().map(|s| json!({
+            "name": s.name, "value": s.value.to_json(), "source": s.source.to_string(),
+        })).collect::<Vec<_>>(),
         "inputs": r.inputs.iter().flat_map(|i| i.producers.iter().zip(&i.digests).map(move |(p, d)| json!({
             "name": i.name, "producer": p, "digest": d.hex(),
         }))).collect::<Vec<_>>(),
@@ -218,9 +222,9 @@ pub fn explain(a: ExplainArgs) -> Result<i32, CliError> {
             .join("\n         "),
     );
     s.push('\n');
-    s.push_str("params\n");
-    for (k, pv) in &rec.params.0 {
-        s.push_str(&format!("  {k} = {pv}\n"));
+    s.push_str("settings (effective: code defaults merged with the graph; source in brackets)\n");
+    for st in with_sources(&rec.params, &rec.given) {
+        s.push_str(&format!("  {} = {}  [{}]\n", st.name, st.value, st.source));
     }
     s.push_str("inputs\n");
     for i in &rec.inputs {

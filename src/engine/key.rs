@@ -8,7 +8,7 @@
 //! | 1 | [`KEY_VERSION`] | u32 LE | change it whenever this table changes |
 //! | 2 | stage name | u32 LE length + UTF-8 | two stages never share entries |
 //! | 3 | stage version | u32 LE | bumping a stage's version reruns its nodes |
-//! | 4 | params | u32 LE length + canonical postcard of the `BTreeMap` ([`Params::canonical_bytes`]) | any param edit reruns the node |
+//! | 4 | effective settings | u32 LE length + canonical postcard of the resolved `BTreeMap` ([`Stage::resolve`](super::stage::Stage::resolve): code defaults merged with the graph's values; [`Params::canonical_bytes`]) | any setting change reruns the node, a changed code default included; restating a default in the graph changes nothing |
 //! | 5 | input count | u32 LE | |
 //! | 6 | per input, in declared order: input name, item count, each item's **output digest** | length-prefixed name, u32 LE, 32 bytes each | keying on the *digests* of inputs, not their keys, gives early cutoff |
 //!
@@ -21,10 +21,10 @@ use super::digest::Digest;
 use super::params::Params;
 
 /// Version of the key schema above; hashed first.
-pub const KEY_VERSION: u32 = 1;
+pub const KEY_VERSION: u32 = 2;
 
 /// BLAKE3 derive-key context string; versioned with the schema.
-pub const KEY_CONTEXT: &str = "dag booster-study engine 2026-12 node key v1";
+pub const KEY_CONTEXT: &str = "dag booster-study engine 2026-12 node key v2";
 
 /// Everything a key is computed from, borrowed.
 pub struct KeyInputs<'a> {

@@ -17,6 +17,7 @@ pub mod key;
 pub mod params;
 pub mod record;
 pub mod schedule;
+pub mod settings;
 pub mod stage;
 pub mod status;
 pub mod store;

@@ -155,18 +155,25 @@ impl Params {
         p.deserialize()
     }
 
-    /// Differences, by top-level name: (name, old, new); `None` = absent on that side.
+    /// Differences, by dotted leaf name (`foam.density`): (name, old, new); `None` = absent
+    /// on that side. Tables are descended into, so a changed nested default names its leaf.
     pub fn diff(&self, new: &Params) -> Vec<(String, Option<ParamValue>, Option<ParamValue>)> {
+        let old_l = super::settings::leaves(self);
+        let new_l = super::settings::leaves(new);
+        let new_map: BTreeMap<&str, &ParamValue> =
+            new_l.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+        let old_map: BTreeMap<&str, &ParamValue> =
+            old_l.iter().map(|(k, v)| (k.as_str(), *v)).collect();
         let mut out = Vec::new();
-        for (k, old) in &self.0 {
-            match new.0.get(k) {
-                Some(nv) if nv == old => {}
-                nv => out.push((k.clone(), Some(old.clone()), nv.cloned())),
+        for (k, old) in &old_l {
+            match new_map.get(k.as_str()) {
+                Some(nv) if *nv == *old => {}
+                nv => out.push((k.clone(), Some((*old).clone()), nv.map(|v| (*v).clone()))),
             }
         }
-        for (k, nv) in &new.0 {
-            if !self.0.contains_key(k) {
-                out.push((k.clone(), None, Some(nv.clone())));
+        for (k, nv) in &new_l {
+            if !old_map.contains_key(k.as_str()) {
+                out.push((k.clone(), None, Some((*nv).clone())));
             }
         }
         out

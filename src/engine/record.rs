@@ -2,6 +2,7 @@
 use super::digest::Digest;
 use super::dirty::DirtyReason;
 use super::params::Params;
+use super::settings::SettingSource;
 use serde::{Deserialize, Serialize};
 
 /// One input as it was bound when the node ran.
@@ -29,7 +30,11 @@ pub struct ActionRecord {
     pub node: String,
     pub stage: String,
     pub stage_version: u32,
+    /// Effective settings (code defaults merged with the graph's values), as keyed.
     pub params: Params,
+    /// The settings the graph file gave, dotted, with where (every other leaf of `params`
+    /// is a code default); see [`crate::engine::settings`].
+    pub given: Vec<(String, SettingSource)>,
     pub inputs: Vec<InputRecord>,
     pub outputs: Vec<OutputRecord>,
     /// Unix time, ms.

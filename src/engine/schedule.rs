@@ -365,6 +365,7 @@ pub fn run(
                         stage: nd.stage.name().to_string(),
                         stage_version: nd.stage.version(),
                         params: nd.params(),
+                        given: nd.sources.to_vec(),
                         inputs: nd
                             .inputs
                             .iter()

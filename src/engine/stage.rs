@@ -183,6 +183,16 @@ pub trait Stage: Send + Sync {
     fn outputs(&self, params: &Params) -> Vec<OutputSpec>;
     /// Validates params before anything runs.
     fn check(&self, params: &Params) -> Result<(), ParamError>;
+    /// The node's **effective settings**: the stage's code defaults merged with the graph's
+    /// `given` values, validated, in one canonical form. This, not `given`, is hashed into
+    /// the key and handed to [`Stage::run`], so a changed code default reruns what it shapes
+    /// and a setting written with the value it already has changes no key. Must be
+    /// idempotent (`resolve(resolve(p)) == resolve(p)`). Default: `given` as written, for
+    /// stages without code defaults.
+    fn resolve(&self, given: &Params) -> Result<Params, ParamError> {
+        self.check(given)?;
+        Ok(given.clone())
+    }
     /// Runs the stage.
     fn run(
         &self,

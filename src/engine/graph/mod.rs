@@ -37,6 +37,7 @@ pub mod template;
 
 use super::fasthash::FastMap;
 use super::params::{ParamValue, Params};
+use super::settings::{Sources, given_sources};
 use super::stage::{ANY, InputSpec, OutputSpec, Registry, Stage};
 use error::LineIndex;
 pub use error::{GraphError, GraphErrorKind};
@@ -63,9 +64,12 @@ pub struct BoundInput {
 pub struct Node {
     pub path: String,
     pub stage: Arc<dyn Stage>,
-    /// Canonical params bytes ([`Params::canonical_bytes`]): hashed into every key
-    /// computation, and the only copy of the params kept (see [`Node::params`]).
+    /// Canonical bytes ([`Params::canonical_bytes`]) of the node's **effective settings**
+    /// ([`Stage::resolve`]: code defaults merged with the graph's values): hashed into every
+    /// key computation, and the only copy of the params kept (see [`Node::params`]).
     pub params_bytes: Box<[u8]>,
+    /// Which settings the graph file gave (the rest are code defaults); shared per fan-out.
+    pub sources: Arc<Sources>,
     /// Bound inputs in the stage's declared order.
     pub inputs: Vec<BoundInput>,
     /// Declared outputs, shared by all nodes whose stage declares the same list.
@@ -75,7 +79,7 @@ pub struct Node {
 }
 
 impl Node {
-    /// The node's params, decoded from [`Node::params_bytes`] (a decoded `Params` per node
+    /// The node's effective settings, decoded from [`Node::params_bytes`] (a decoded `Params` per node
     /// cost ~640 bytes at rest; nodes that run or are explained decode them when needed).
     pub fn params(&self) -> Params {
         postcard::from_bytes(&self.params_bytes).expect("canonical params bytes decode")
@@ -330,6 +334,9 @@ impl Graph {
         // Pass 2: params (checked, then kept as bytes only), outputs and inputs per node.
         let mut nodes: Vec<Node> = Vec::with_capacity(total);
         let mut outputs_seen: HashSet<Arc<[OutputSpec]>> = HashSet::new();
+        let mut sources_seen: HashSet<Arc<Sources>> = HashSet::new();
+        type Resolved = Result<Params, super::stage::ParamError>;
+        let mut resolved_memo: HashMap<(String, Vec<u8>), Resolved> = HashMap::new();
         let mut bind = Binder {
             paths: &paths,
             index: &index,
@@ -359,22 +366,61 @@ impl Graph {
                             .insert(name.clone(), ParamValue::from_toml(v.get_ref()));
                     }
                 }
-                if let Err(pe) = decl.stage.check(&params) {
-                    let top = pe.param.split('.').next().unwrap_or("");
-                    let line = ovs
-                        .iter()
-                        .rev()
-                        .find_map(|&k| gf.overrides[k].get_ref().params.get(top))
-                        .map(|v| line_of(src, v.span().start))
-                        .or_else(|| decl.param_lines.get(top).copied())
-                        .unwrap_or(decl.line);
-                    return Err(err(
-                        line,
-                        Some(&paths[i]),
-                        (!pe.param.is_empty()).then_some(pe.param.as_str()),
-                        GraphErrorKind::BadParam { reason: pe.reason },
-                    ));
-                }
+                // Effective settings (code defaults + given), memoised: a fan-out gives most
+                // of its nodes the same params, and resolving costs a serde round trip.
+                let given_bytes = params.canonical_bytes();
+                let memo_key = (decl.stage.name().to_string(), given_bytes);
+                let resolved = match resolved_memo.get(&memo_key) {
+                    Some(r) => r.clone(),
+                    None => {
+                        let r = decl
+                            .stage
+                            .resolve(&params)
+                            .map_err(|pe| (pe, memo_key.1.clone()));
+                        resolved_memo.insert(memo_key.clone(), r.clone().map_err(|(pe, _)| pe));
+                        r.map_err(|(pe, _)| pe)
+                    }
+                };
+                let effective = match resolved {
+                    Ok(e) => e,
+                    Err(pe) => {
+                        let top = pe.param.split('.').next().unwrap_or("");
+                        let line = ovs
+                            .iter()
+                            .rev()
+                            .find_map(|&k| gf.overrides[k].get_ref().params.get(top))
+                            .map(|v| line_of(src, v.span().start))
+                            .or_else(|| decl.param_lines.get(top).copied())
+                            .unwrap_or(decl.line);
+                        return Err(err(
+                            line,
+                            Some(&paths[i]),
+                            (!pe.param.is_empty()).then_some(pe.param.as_str()),
+                            GraphErrorKind::BadParam { reason: pe.reason },
+                        ));
+                    }
+                };
+                let from_defaults: Vec<&str> = defaults
+                    .into_iter()
+                    .flatten()
+                    .map(|(k, _)| k.as_str())
+                    .filter(|k| {
+                        !d.params.contains_key(*k)
+                            && !ovs
+                                .iter()
+                                .any(|&o| gf.overrides[o].get_ref().params.contains_key(*k))
+                    })
+                    .collect();
+                let src_list = given_sources(&params, &from_defaults);
+                let sources = match sources_seen.get(src_list.as_slice()) {
+                    Some(s) => s.clone(),
+                    None => {
+                        let s: Arc<Sources> = src_list.into();
+                        sources_seen.insert(s.clone());
+                        s
+                    }
+                };
+                let params = effective;
                 let refs: Vec<InputDecl> = d
                     .inputs
                     .values()
@@ -411,6 +457,7 @@ impl Graph {
                     path: String::new(),
                     stage: decl.stage.clone(),
                     params_bytes: params.canonical_bytes().into_boxed_slice(),
+                    sources,
                     inputs,
                     outputs,
                     line: decl.line,
