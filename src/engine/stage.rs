@@ -218,19 +218,29 @@ pub trait Stage: Send + Sync {
         dir: &Path,
     ) -> Result<Vec<PathBuf>, StageError> {
         let _ = (params, inputs);
-        outputs
-            .iter()
-            .map(|(name, bytes)| {
-                let text =
-                    serde_json::to_string_pretty(&self.show(name, bytes)).unwrap_or_default();
-                write_export(
-                    dir,
-                    &format!("{}.{name}.json", export_stem(node)),
-                    (text + "\n").as_bytes(),
-                )
-            })
-            .collect()
+        export_json(self, node, outputs, dir)
     }
+}
+
+/// The default export: each output as the JSON that [`Stage::show`] renders
+/// (`<node>.<output>.json`).
+pub fn export_json<S: Stage + ?Sized>(
+    stage: &S,
+    node: &str,
+    outputs: &[(String, Vec<u8>)],
+    dir: &Path,
+) -> Result<Vec<PathBuf>, StageError> {
+    outputs
+        .iter()
+        .map(|(name, bytes)| {
+            let text = serde_json::to_string_pretty(&stage.show(name, bytes)).unwrap_or_default();
+            write_export(
+                dir,
+                &format!("{}.{name}.json", export_stem(node)),
+                (text + "\n").as_bytes(),
+            )
+        })
+        .collect()
 }
 
 /// File-name stem of a node's exports: `design-0007/booster` -> `design-0007_booster`.

@@ -1,126 +1,48 @@
-//! Pipeline step 2 as engine stages: `bench` (shared: the updated FMVSS 213 bench) and
-//! `booster` (one per design: profile, mesh, materials, guides, fit checks).
-use super::adapt::{input, output, settings, settings_at_run, show_json};
-use super::study::BOOSTER_SPEC;
+//! Pipeline step 2, `booster` (one per design): profile, hex mesh, covers, materials,
+//! joint, ISOFIX, belt guides and the fit checks against the bench.
+use super::bench::param_error;
+use super::typed::{Artifact, DomainStage, Produced, Settings};
 use super::verdict::{Rejected, Verdict};
-use crate::booster::{
-    Bench, BenchSettings, Booster, BoosterError, BoosterSettings, BoosterSpec, build, build_bench,
-};
-use crate::engine::Params;
-use crate::engine::stage::{
-    InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
-};
-use crate::study::Design;
+use crate::booster::{Bench, Booster, BoosterError, BoosterSettings, BoosterSpec, build};
+use crate::engine::stage::{Inputs, ParamError, StageCtx, StageError};
+use std::path::{Path, PathBuf};
 
-/// Artifact type of the bench.
-pub const BENCH: &str = "bench";
-/// Artifact type of a booster verdict.
-pub const BOOSTER: &str = "booster";
-
-/// The booster's spec from a sampled design: the same field names (fields.md), so the map
-/// is by name; the restraint/occupant fields stay behind.
-pub fn spec_of(d: &Design) -> Result<BoosterSpec, String> {
-    let mut v = serde_json::to_value(d).map_err(|e| e.to_string())?;
-    if let Some(m) = v.as_object_mut() {
-        for k in ["index", "lap_anchor", "posture"] {
-            m.remove(k);
-        }
-    }
-    serde_json::from_value(v).map_err(|e| format!("design {} -> booster spec: {e}", d.index))
-}
-
-/// The shared FMVSS 213 bench (Appendix C); params = `BenchSettings` overrides.
-pub struct BenchStage;
-
-impl Stage for BenchStage {
-    fn name(&self) -> &str {
-        "bench"
-    }
-    fn version(&self) -> u32 {
-        1
-    }
-    fn describe(&self) -> &str {
-        "shared: updated FMVSS 213 bench (geometry, foam law, anchors, retractor)"
-    }
-    fn inputs(&self, _: &Params) -> Vec<InputSpec> {
-        Vec::new()
-    }
-    fn outputs(&self, _: &Params) -> Vec<OutputSpec> {
-        vec![OutputSpec::new("bench", BENCH)]
-    }
-    fn check(&self, params: &Params) -> Result<(), ParamError> {
-        let s: BenchSettings = settings(params, &[])?;
-        s.validate()
-            .map_err(|e| ParamError::new(e.field, format!("{} is refused: {}", e.value, e.reason)))
-    }
-    fn run(&self, _: &StageCtx<'_>, params: &Params, _: &Inputs) -> Result<Outputs, StageError> {
-        let s: BenchSettings = settings_at_run(params, &[])?;
-        let b = build_bench(&s).map_err(|e| StageError::msg(e.to_string()))?;
-        Ok(Outputs::new(vec![output(&b)]))
-    }
-    fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
-        show_json::<Bench>(payload)
-    }
-    fn export(
-        &self,
-        node: &str,
-        _: &Params,
-        outputs: &[(String, Vec<u8>)],
-        _: &Inputs,
-        dir: &std::path::Path,
-    ) -> Result<Vec<std::path::PathBuf>, StageError> {
-        let bench: Bench = crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
-        super::files::write_bench(node, &bench, dir)
+impl Settings for BoosterSettings {
+    fn validate(&self) -> Result<(), ParamError> {
+        BoosterSettings::validate(self).map_err(param_error)
     }
 }
 
 /// One design's booster; a failed fit check is a recorded rejection, not a failure.
 pub struct BoosterStage;
 
-impl Stage for BoosterStage {
-    fn name(&self) -> &str {
-        "booster"
-    }
-    fn version(&self) -> u32 {
-        1
-    }
-    fn describe(&self) -> &str {
-        "step 2: parametric booster (profile, hex mesh, covers, materials, joint, ISOFIX, guides, checks)"
-    }
-    fn inputs(&self, _: &Params) -> Vec<InputSpec> {
-        vec![
-            InputSpec::one("spec", BOOSTER_SPEC),
-            InputSpec::one("bench", BENCH),
-        ]
-    }
-    fn outputs(&self, _: &Params) -> Vec<OutputSpec> {
-        vec![OutputSpec::new("booster", BOOSTER)]
-    }
-    fn check(&self, params: &Params) -> Result<(), ParamError> {
-        let s: BoosterSettings = settings(params, &[])?;
-        s.validate()
-            .map_err(|e| ParamError::new(e.field, format!("{} is refused: {}", e.value, e.reason)))
-    }
+impl DomainStage for BoosterStage {
+    const NAME: &'static str = "booster";
+    const VERSION: u32 = 1;
+    const DESCRIBE: &'static str = "step 2: parametric booster (profile, hex mesh, covers, materials, joint, ISOFIX, guides, checks)";
+    const INPUTS: &'static [&'static str] = &["spec", "bench"];
+    const OUTPUTS: &'static [&'static str] = &["booster"];
+    type Settings = BoosterSettings;
+    type In = (BoosterSpec, Bench);
+    type Out = Verdict<Booster>;
+
     fn run(
         &self,
+        s: &BoosterSettings,
+        (spec, bench): (BoosterSpec, Bench),
         _: &StageCtx<'_>,
-        params: &Params,
-        inputs: &Inputs,
-    ) -> Result<Outputs, StageError> {
-        let s: BoosterSettings = settings_at_run(params, &[])?;
-        let spec: BoosterSpec = input(inputs, "spec")?;
-        let bench: Bench = input(inputs, "bench")?;
-        let verdict: Verdict<Booster> = match build(&spec, &bench, &s) {
+    ) -> Result<Produced<Self::Out>, StageError> {
+        let verdict = match build(&spec, &bench, s) {
             Ok(b) => Verdict::Ok(b),
             Err(BoosterError::Rejected(r)) => Verdict::Rejected(Rejected {
-                stage: "booster".into(),
+                stage: Self::NAME.into(),
                 check: format!("{:?}", r.check),
                 detail: r.detail,
             }),
             // A spec or settings error is a bug upstream or a bad override: fail the node.
             Err(e) => return Err(StageError::msg(e.to_string())),
         };
-        let mut flags: Vec<String> = verdict.flag().into_iter().collect();
+        let mut flags = Vec::new();
         if let Verdict::Ok(b) = &verdict {
             let range = crate::study::table_ii::MASS_KG;
             if !range.contains(b.mass_kg) {
@@ -131,44 +53,25 @@ impl Stage for BoosterStage {
                 ));
             }
         }
-        Ok(Outputs {
-            payloads: vec![output(&verdict)],
-            log: None,
+        Ok(Produced {
+            out: verdict,
             flags,
+            log: None,
         })
     }
-    fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
-        // The mesh is large: show the summary, not every node.
-        match crate::engine::codec::decode::<Verdict<Booster>>(payload) {
-            Ok(Verdict::Ok(b)) => serde_json::json!({
-                "spec": b.spec,
-                "mass_kg": b.mass_kg,
-                "volume_mm3": b.volume_mm3,
-                "nodes": b.mesh.nodes.len(),
-                "solids": b.mesh.solids.len(),
-                "shells": b.mesh.shells.len(),
-                "parts": b.mesh.parts,
-                "guides": b.guides,
-                "isofix": b.isofix,
-                "profile": b.profile,
-            }),
-            Ok(Verdict::Rejected(r)) => serde_json::json!({ "rejected": r }),
-            Err(e) => serde_json::json!({ "error": e }),
-        }
-    }
+
     fn export(
         &self,
         node: &str,
-        _: &Params,
+        _: &BoosterSettings,
         outputs: &[(String, Vec<u8>)],
         inputs: &Inputs,
-        dir: &std::path::Path,
-    ) -> Result<Vec<std::path::PathBuf>, StageError> {
-        let v: Verdict<Booster> =
-            crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
-        let bench: Bench = input(inputs, "bench")?;
+        dir: &Path,
+    ) -> Result<Option<Vec<PathBuf>>, StageError> {
+        let v = Verdict::<Booster>::decode(&outputs[0].1).map_err(StageError::msg)?;
+        let bench = Bench::decode(inputs.one("bench")?).map_err(StageError::msg)?;
         match v {
-            Verdict::Ok(b) => super::files::write_booster(node, &b, &bench, dir),
+            Verdict::Ok(b) => super::files::write_booster(node, &b, &bench, dir).map(Some),
             Verdict::Rejected(r) => Err(StageError::msg(format!(
                 "{node} was rejected ({}: {}); nothing to export",
                 r.check, r.detail

@@ -1,6 +1,6 @@
 //! Writing exchange files for `dag export`: names, directories, and which domain writer
 //! produces which file.
-use super::occupant::Positioned;
+use super::artifacts::Positioned;
 use crate::booster::export::{bench_deck, bench_vtk, booster_deck, booster_vtk, profile_svg};
 use crate::booster::{Bench, Booster};
 use crate::engine::stage::StageError;

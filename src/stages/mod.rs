@@ -1,28 +1,37 @@
 //! Pipeline stages: adapters that join the generic engine to the domain modules.
 //!
-//! [`registry`] is what the CLI resolves graph files against: the engine's built-in stages
-//! (`command`, and the synthetic `text` and `fold`) plus every domain stage.
-pub mod adapt;
+//! Each stage is one file: its settings type, input and output [`typed::Artifact`] types
+//! and its domain function, turned into an engine stage by [`typed::Typed`]. Artifact
+//! types are declared once in [`artifacts`]. [`registry`] is what the CLI resolves graph
+//! files against: the engine's built-in stages (`command`, and the synthetic `text` and
+//! `fold`) plus every domain stage.
+pub mod artifacts;
+pub mod bench;
 pub mod booster;
+pub mod design;
 mod files;
 pub mod occupant;
-pub mod study;
+pub mod position;
+pub mod sample;
+pub mod seed;
 pub mod table;
+pub mod typed;
 pub mod verdict;
 
 use crate::engine::stage::Registry;
 use std::sync::Arc;
+use typed::Typed;
 
 /// Every stage kind a graph file may name.
 pub fn registry() -> Registry {
     let mut r = crate::engine::builtin::registry();
-    r.register(Arc::new(study::Sample));
-    r.register(Arc::new(study::DesignStage));
-    r.register(Arc::new(booster::BenchStage));
-    r.register(Arc::new(booster::BoosterStage));
-    r.register(Arc::new(occupant::OccupantStage));
-    r.register(Arc::new(occupant::SeedStage));
-    r.register(Arc::new(occupant::PositionStage));
-    r.register(Arc::new(table::TableStage));
+    r.register(Arc::new(Typed(sample::Sample)));
+    r.register(Arc::new(Typed(design::DesignStage)));
+    r.register(Arc::new(Typed(bench::BenchStage)));
+    r.register(Arc::new(Typed(booster::BoosterStage)));
+    r.register(Arc::new(Typed(occupant::OccupantStage)));
+    r.register(Arc::new(Typed(seed::SeedStage)));
+    r.register(Arc::new(Typed(position::PositionStage)));
+    r.register(Arc::new(Typed(table::TableStage)));
     r
 }

@@ -1,21 +1,14 @@
 //! The study table: one row per design with what each pipeline step made of it (built or
 //! rejected and why, mass, chosen seed, PSIS gap, Table A2 steps), as JSON and CSV.
-use super::adapt::{input_list, output, show_json};
-use super::booster::BOOSTER;
-use super::occupant::{PLACEMENT, Positioned};
-use super::study::DESIGN;
+use super::artifacts::Positioned;
+use super::typed::{Artifact, DomainStage, NoSettings, Produced};
 use super::verdict::Verdict;
 use crate::booster::Booster;
-use crate::engine::Params;
-use crate::engine::stage::{
-    InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
-};
+use crate::engine::stage::{Inputs, StageCtx, StageError};
 use crate::export::csv::CsvWriter;
 use crate::study::Design;
 use serde::{Deserialize, Serialize};
-
-/// Artifact type of the study table.
-pub const STUDY_TABLE: &str = "study-table";
+use std::path::{Path, PathBuf};
 
 /// One design's row.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -149,36 +142,23 @@ pub fn csv(t: &StudyTable) -> Result<String, String> {
 /// Collects every design's verdicts into the study table.
 pub struct TableStage;
 
-impl Stage for TableStage {
-    fn name(&self) -> &str {
-        "study-table"
-    }
-    fn version(&self) -> u32 {
-        1
-    }
-    fn describe(&self) -> &str {
-        "study table: one row per design (booster built/rejected, mass, seed, PSIS gap, steps)"
-    }
-    fn inputs(&self, _: &Params) -> Vec<InputSpec> {
-        vec![
-            InputSpec::many("designs", DESIGN),
-            InputSpec::many("boosters", BOOSTER),
-            InputSpec::many("positions", PLACEMENT),
-        ]
-    }
-    fn outputs(&self, _: &Params) -> Vec<OutputSpec> {
-        vec![OutputSpec::new("table", STUDY_TABLE)]
-    }
-    fn check(&self, params: &Params) -> Result<(), ParamError> {
-        match params.0.keys().next() {
-            Some(k) => Err(ParamError::new(k, "study-table takes no parameters")),
-            None => Ok(()),
-        }
-    }
-    fn run(&self, _: &StageCtx<'_>, _: &Params, inputs: &Inputs) -> Result<Outputs, StageError> {
-        let designs: Vec<Design> = input_list(inputs, "designs")?;
-        let boosters: Vec<Verdict<Booster>> = input_list(inputs, "boosters")?;
-        let positions: Vec<Verdict<Positioned>> = input_list(inputs, "positions")?;
+impl DomainStage for TableStage {
+    const NAME: &'static str = "study-table";
+    const VERSION: u32 = 1;
+    const DESCRIBE: &'static str =
+        "study table: one row per design (booster built/rejected, mass, seed, PSIS gap, steps)";
+    const INPUTS: &'static [&'static str] = &["designs", "boosters", "positions"];
+    const OUTPUTS: &'static [&'static str] = &["table"];
+    type Settings = NoSettings;
+    type In = (Vec<Design>, Vec<Verdict<Booster>>, Vec<Verdict<Positioned>>);
+    type Out = StudyTable;
+
+    fn run(
+        &self,
+        _: &NoSettings,
+        (designs, boosters, positions): Self::In,
+        _: &StageCtx<'_>,
+    ) -> Result<Produced<StudyTable>, StageError> {
         if designs.len() != boosters.len() || designs.len() != positions.len() {
             return Err(StageError::msg(format!(
                 "inputs are not aligned: {} designs, {} boosters, {} positions (bind them with matching globs)",
@@ -187,29 +167,27 @@ impl Stage for TableStage {
                 positions.len()
             )));
         }
-        let t = StudyTable {
+        Ok(StudyTable {
             rows: rows(&designs, &boosters, &positions),
-        };
-        Ok(Outputs::new(vec![output(&t)]))
+        }
+        .into())
     }
-    fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
-        show_json::<StudyTable>(payload)
-    }
+
     fn export(
         &self,
         node: &str,
-        _: &Params,
+        _: &NoSettings,
         outputs: &[(String, Vec<u8>)],
         _: &Inputs,
-        dir: &std::path::Path,
-    ) -> Result<Vec<std::path::PathBuf>, StageError> {
-        let t: StudyTable = crate::engine::codec::decode(&outputs[0].1).map_err(StageError::msg)?;
+        dir: &Path,
+    ) -> Result<Option<Vec<PathBuf>>, StageError> {
+        let t = StudyTable::decode(&outputs[0].1).map_err(StageError::msg)?;
         let text = csv(&t).map_err(StageError::msg)?;
         let name = format!("{}.csv", crate::engine::stage::export_stem(node));
-        Ok(vec![crate::engine::stage::write_export(
+        Ok(Some(vec![crate::engine::stage::write_export(
             dir,
             &name,
             text.as_bytes(),
-        )?])
+        )?]))
     }
 }

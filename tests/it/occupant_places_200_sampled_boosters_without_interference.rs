@@ -10,8 +10,8 @@ use dag::occupant::position::Step;
 use dag::occupant::seeds::catalog;
 use dag::occupant::surfaces::SurfaceId;
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, position};
-use dag::stages::booster::spec_of;
-use dag::stages::occupant::seat_geometry;
+use dag::stages::design::spec_of;
+use dag::stages::position::seat_geometry;
 use dag::study::{ParamSpace, RuleSettings, SamplerSettings, sample_designs};
 
 #[test]
