@@ -16,6 +16,7 @@ pub mod graph;
 pub mod key;
 pub mod params;
 pub mod record;
+pub mod resources;
 pub mod schedule;
 pub mod settings;
 pub mod stage;

@@ -26,7 +26,13 @@ pub enum SettingSource {
     Defaults,
     /// The stage's code default (not written in the graph file).
     Code,
+    /// Captured from `dag`'s environment when the graph was loaded (a command's
+    /// `pass_env`, under [`ENV_CAPTURED`]).
+    Environment,
 }
+
+/// Top-level setting name whose leaves are values captured from the environment.
+pub const ENV_CAPTURED: &str = "env_captured";
 
 impl fmt::Display for SettingSource {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -34,6 +40,7 @@ impl fmt::Display for SettingSource {
             SettingSource::Graph => "graph",
             SettingSource::Defaults => "defaults",
             SettingSource::Code => "code",
+            SettingSource::Environment => "environment",
         })
     }
 }
@@ -105,7 +112,11 @@ pub fn with_sources(effective: &Params, sources: &Sources) -> Vec<Setting> {
                     *s == name || (name.starts_with(s.as_str()) && name[s.len()..].starts_with('.'))
                 })
                 .map(|(_, src)| *src)
-                .unwrap_or(SettingSource::Code);
+                .unwrap_or(if name.starts_with(ENV_CAPTURED) {
+                    SettingSource::Environment
+                } else {
+                    SettingSource::Code
+                });
             Setting {
                 name,
                 value: value.clone(),

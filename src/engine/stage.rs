@@ -113,6 +113,8 @@ pub struct StageCtx<'a> {
     pub scratch_root: &'a Path,
     /// Set when the run is being interrupted; long stages should poll it.
     pub cancel: &'a AtomicBool,
+    /// The node's run resources (timeout, cpus…): how to run, never what to compute.
+    pub resources: &'a super::resources::Resources,
 }
 
 /// A stage failure (the node fails; the study goes on).

@@ -62,7 +62,8 @@ fn inputs_become_files_and_directories_and_outputs_are_collected() {
         show(&env, "multi"),
         json!({ "names.txt": "0000\n0001\n", "joined.txt": "twoone" })
     );
-    assert_eq!(show(&env, "chained"), json!({ "out.txt": "onehi-chained" }));
+    // `DAG_NODE` is not passed (it is per path, and the key is shared between paths).
+    assert_eq!(show(&env, "chained"), json!({ "out.txt": "onehi-" }));
     assert_eq!(show(&env, "direct"), json!({ "argv.txt": "zero" }));
     // Outputs are typed `file`, in declared order.
     let x = env.explain("multi");

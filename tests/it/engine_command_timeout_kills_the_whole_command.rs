@@ -1,4 +1,4 @@
-//! A command stage past its `timeout_s` fails the node ("timed out", with the log tail), and
+//! A command stage past its `resources.timeout_s` fails the node ("timed out", with the log tail), and
 //! the whole command is killed — not just the `sh` running it, but the programs it started
 //! (a solver left running after a timeout or Ctrl-C would keep burning the machine).
 use crate::common;
@@ -14,7 +14,8 @@ fn command_timeout_kills_the_whole_command() {
 [[node]]
 path = "slow"
 stage = "command"
-params = {{ run = "echo started; sh -c 'sleep 1.5; touch \"$MARK\"'; echo done > x", outputs = ["x"], timeout_s = 0.3, env = {{ MARK = "{}" }} }}
+params = {{ run = "echo started; sh -c 'sleep 1.5; touch \"$MARK\"'; echo done > x", outputs = ["x"], env = {{ MARK = "{}" }} }}
+resources = {{ timeout_s = 0.3 }}
 
 [[node]]
 path = "after"

@@ -2,8 +2,17 @@
 //!
 //! Params: `run` (a shell command, run with `sh -c`) or `argv` (a list), `outputs` (file
 //! names the program must create, relative to the scratch directory; each becomes an output
-//! of type `file`), optional `env` (table of strings), `version` (bump it when the tool
-//! changes: it is a param, so it is in the key) and `timeout_s`.
+//! of type `file`), optional `env` (table of strings), `pass_env` (names of variables
+//! whose values are taken from `dag`'s own environment when the graph is loaded) and
+//! `version` (bump it when the tool changes: it is a param, so it is in the key). The
+//! timeout is a run resource (`resources = { timeout_s = 60 }`), not a param.
+//!
+//! **The environment is an allow-list, all of it keyed.** The program starts with an empty
+//! environment plus exactly: `PATH` ([`DEFAULT_PATH`] unless `env` sets it), the `env`
+//! table, and the `pass_env` variables with the values they had when the graph was loaded,
+//! recorded in the effective settings as `env_captured.<NAME>` (so `WHO=alice` then
+//! `WHO=bob` reruns the node instead of serving alice's output). Nothing per node path is
+//! passed (no `DAG_NODE`): two paths doing the same work share one key and one result.
 //! Inputs: any names; an input bound to one artifact is materialised as the file `<name>`,
 //! one bound to several as the directory `<name>/` holding `0000`, `0001`, ….
 //! stdout and stderr go to one log kept with the record; a non-zero exit fails the node and
@@ -16,6 +25,13 @@ use crate::engine::stage::{
 use std::process::{Command as Proc, Stdio};
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
+
+/// `PATH` of a command whose `env` does not set one: fixed, so the key does not depend on
+/// the PATH of whoever ran `dag` (a code default, shown by `dag explain`).
+pub const DEFAULT_PATH: &str = "/usr/local/bin:/usr/bin:/bin";
+
+/// Top-level setting holding the captured `pass_env` values (see the module docs).
+pub const ENV_CAPTURED: &str = crate::engine::settings::ENV_CAPTURED;
 
 /// Lines of log shown in a failure message.
 const TAIL_LINES: usize = 20;
@@ -97,14 +113,26 @@ impl Stage for Command {
                 ("env", ParamValue::Table(t)) => {
                     t.values().all(|x| matches!(x, ParamValue::Str(_)))
                 }
+                ("pass_env", ParamValue::List(l)) => l
+                    .iter()
+                    .all(|x| matches!(x, ParamValue::Str(s) if !s.is_empty() && !s.contains('='))),
+                (ENV_CAPTURED, ParamValue::Table(t)) => {
+                    t.values().all(|x| matches!(x, ParamValue::Str(_)))
+                }
                 ("version", ParamValue::Int(_)) => true,
-                ("timeout_s", ParamValue::Int(t)) => *t > 0,
-                ("timeout_s", ParamValue::Float(t)) => *t > 0.0,
-                ("run" | "argv" | "outputs" | "env" | "version" | "timeout_s", _) => false,
+                ("timeout_s", _) => {
+                    return Err(ParamError::new(
+                        "timeout_s",
+                        "is a run resource now, not a param (it must not change the key): \
+                         write `resources = { timeout_s = ... }` on the node or \
+                         `[resources.command]`",
+                    ));
+                }
+                ("run" | "argv" | "outputs" | "env" | "pass_env" | "version", _) => false,
                 (other, _) => {
                     return Err(ParamError::new(
                         other,
-                        "unknown parameter (command takes run, argv, outputs, env, version, timeout_s)",
+                        "unknown parameter (command takes run, argv, outputs, env, pass_env, version)",
                     ));
                 }
             };
@@ -113,9 +141,9 @@ impl Stage for Command {
                     "run" => "a string (shell command)",
                     "argv" => "a non-empty list of strings",
                     "outputs" => "a list of relative file names",
-                    "env" => "a table of strings",
-                    "version" => "an integer",
-                    _ => "a positive number of seconds",
+                    "env" | ENV_CAPTURED => "a table of strings",
+                    "pass_env" => "a list of variable names",
+                    _ => "an integer",
                 };
                 return Err(ParamError::new(k, format!("must be {want}, got {v}")));
             }
@@ -128,6 +156,40 @@ impl Stage for Command {
             (Some(_), Some(_)) => Err(ParamError::new("argv", "give `run` or `argv`, not both")),
             _ => Ok(()),
         }
+    }
+    /// Effective settings: `env.PATH` filled with [`DEFAULT_PATH`] when not given, and the
+    /// `pass_env` variables captured from this process's environment (an unset variable is
+    /// captured as unset: absent from `env_captured`).
+    fn resolve(&self, given: &Params) -> Result<Params, ParamError> {
+        if given.get(ENV_CAPTURED).is_some() {
+            return Err(ParamError::new(
+                ENV_CAPTURED,
+                "is filled in from `pass_env` by dag itself; list the names in `pass_env`",
+            ));
+        }
+        self.check(given)?;
+        let mut eff = given.clone();
+        let mut env = match eff.0.remove("env") {
+            Some(ParamValue::Table(t)) => t,
+            _ => Default::default(),
+        };
+        env.entry("PATH".into())
+            .or_insert_with(|| ParamValue::Str(DEFAULT_PATH.into()));
+        eff.0.insert("env".into(), ParamValue::Table(env));
+        if let Some(ParamValue::List(names)) = given.get("pass_env") {
+            let captured: std::collections::BTreeMap<String, ParamValue> = names
+                .iter()
+                .filter_map(|n| match n {
+                    ParamValue::Str(n) => std::env::var(n)
+                        .ok()
+                        .map(|v| (n.clone(), ParamValue::Str(v))),
+                    _ => None,
+                })
+                .collect();
+            eff.0
+                .insert(ENV_CAPTURED.into(), ParamValue::Table(captured));
+        }
+        Ok(eff)
     }
     /// The declared output files themselves, under their own names in `<node>/`.
     fn export(
@@ -200,23 +262,23 @@ impl Stage for Command {
         let log_path = dir.path().join(".dag-log");
         let log_file = std::fs::File::create(&log_path).map_err(|e| io("log", e))?;
         let log_err = log_file.try_clone().map_err(|e| io("log", e))?;
+        // The allow-list of the module docs, and nothing else.
         cmd.current_dir(dir.path())
-            .env("DAG_NODE", ctx.node)
+            .env_clear()
+            .env("PATH", DEFAULT_PATH)
             .stdin(Stdio::null())
             .stdout(Stdio::from(log_file))
             .stderr(Stdio::from(log_err));
-        if let Some(ParamValue::Table(env)) = params.get("env") {
-            for (k, v) in env {
-                if let ParamValue::Str(s) = v {
-                    cmd.env(k, s);
+        for table in [ENV_CAPTURED, "env"] {
+            if let Some(ParamValue::Table(env)) = params.get(table) {
+                for (k, v) in env {
+                    if let ParamValue::Str(s) = v {
+                        cmd.env(k, s);
+                    }
                 }
             }
         }
-        let timeout = match params.get("timeout_s") {
-            Some(ParamValue::Int(t)) => Some(Duration::from_secs(*t as u64)),
-            Some(ParamValue::Float(t)) => Some(Duration::from_secs_f64(*t)),
-            _ => None,
-        };
+        let timeout = ctx.resources.timeout();
         // Its own process group, so that a timeout or an interrupt kills everything the
         // command started, not only the shell running it.
         #[cfg(unix)]

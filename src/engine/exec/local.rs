@@ -111,6 +111,7 @@ pub fn execute(
         node: &node.path,
         scratch_root: scratch,
         cancel,
+        resources: &node.resources,
     };
     let started_unix_ms = unix_ms();
     let t0 = Instant::now();

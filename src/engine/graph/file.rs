@@ -18,6 +18,9 @@ pub struct GraphFile {
     pub node: Vec<Spanned<NodeDecl>>,
     #[serde(default, rename = "override")]
     pub overrides: Vec<Spanned<OverrideDecl>>,
+    /// Run resources beneath every node of a stage kind: `[resources.<stage>]` (not keyed).
+    #[serde(default)]
+    pub resources: BTreeMap<String, Spanned<toml::Table>>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -64,6 +67,9 @@ pub struct NodeDecl {
     pub params: BTreeMap<String, Spanned<toml::Value>>,
     #[serde(default)]
     pub inputs: BTreeMap<String, Spanned<InputDecl>>,
+    /// Run resources of this node (not keyed).
+    #[serde(default)]
+    pub resources: Option<Spanned<toml::Table>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -71,5 +77,9 @@ pub struct NodeDecl {
 pub struct OverrideDecl {
     #[serde(rename = "match")]
     pub pattern: String,
+    #[serde(default)]
     pub params: BTreeMap<String, Spanned<toml::Value>>,
+    /// Run resources for the matched nodes (not keyed).
+    #[serde(default)]
+    pub resources: Option<Spanned<toml::Table>>,
 }

@@ -37,6 +37,7 @@ pub mod template;
 
 use super::fasthash::FastMap;
 use super::params::{ParamValue, Params};
+use super::resources::Resources;
 use super::settings::{Sources, given_sources};
 use super::stage::{ANY, InputSpec, OutputSpec, Registry, Stage};
 use error::LineIndex;
@@ -70,6 +71,8 @@ pub struct Node {
     pub params_bytes: Box<[u8]>,
     /// Which settings the graph file gave (the rest are code defaults); shared per fan-out.
     pub sources: Arc<Sources>,
+    /// Run resources (timeout, cpus, memory, cluster time): not in the key.
+    pub resources: Arc<Resources>,
     /// Bound inputs in the stage's declared order.
     pub inputs: Vec<BoundInput>,
     /// Declared outputs, shared by all nodes whose stage declares the same list.
@@ -165,6 +168,21 @@ impl Graph {
                     .unwrap_or(0);
                 return Err(err(
                     line,
+                    None,
+                    None,
+                    GraphErrorKind::UnknownStage {
+                        stage: stage_name.clone(),
+                        known: registry.names().map(str::to_string).collect(),
+                    },
+                ));
+            }
+        }
+
+        // `[resources.<stage>]` likewise.
+        for (stage_name, t) in &gf.resources {
+            if registry.get(stage_name).is_none() {
+                return Err(err(
+                    line_of(src, t.span().start),
                     None,
                     None,
                     GraphErrorKind::UnknownStage {
@@ -335,6 +353,8 @@ impl Graph {
         let mut nodes: Vec<Node> = Vec::with_capacity(total);
         let mut outputs_seen: HashSet<Arc<[OutputSpec]>> = HashSet::new();
         let mut sources_seen: HashSet<Arc<Sources>> = HashSet::new();
+        let mut resources_seen: HashMap<String, Arc<Resources>> = HashMap::new();
+        let no_resources = Arc::new(Resources::default());
         type Resolved = Result<Params, super::stage::ParamError>;
         let mut resolved_memo: HashMap<(String, Vec<u8>), Resolved> = HashMap::new();
         let mut bind = Binder {
@@ -421,6 +441,63 @@ impl Graph {
                     }
                 };
                 let params = effective;
+                // Run resources: `[resources.<stage>]`, then the node's, then overrides'.
+                let mut res_table = toml::Table::new();
+                let mut res_line = decl.line;
+                let layers = gf
+                    .resources
+                    .get(d.stage.get_ref())
+                    .into_iter()
+                    .chain(d.resources.as_ref())
+                    .chain(
+                        ovs.iter()
+                            .filter_map(|&k| gf.overrides[k].get_ref().resources.as_ref()),
+                    );
+                for t in layers {
+                    res_line = line_of(src, t.span().start);
+                    for (k, v) in t.get_ref() {
+                        res_table.insert(k.clone(), v.clone());
+                    }
+                }
+                let res_text = if res_table.is_empty() {
+                    String::new()
+                } else {
+                    res_table.to_string()
+                };
+                let resources = match resources_seen.get(&res_text) {
+                    _ if res_text.is_empty() => no_resources.clone(),
+                    Some(r) => r.clone(),
+                    None => {
+                        let r: Resources = toml::Value::Table(res_table)
+                            .try_into()
+                            .map_err(|e: toml::de::Error| {
+                                let pe =
+                                    super::stage::ParamError::from_serde(e.message().to_string());
+                                (
+                                    format!("resources.{}", pe.param)
+                                        .trim_end_matches('.')
+                                        .to_string(),
+                                    pe.reason,
+                                )
+                            })
+                            .and_then(|r: Resources| {
+                                r.validate()
+                                    .map(|_| r)
+                                    .map_err(|(f, why)| (format!("resources.{f}"), why))
+                            })
+                            .map_err(|(param, reason)| {
+                                err(
+                                    res_line,
+                                    Some(&paths[i]),
+                                    Some(&param),
+                                    GraphErrorKind::BadParam { reason },
+                                )
+                            })?;
+                        let r = Arc::new(r);
+                        resources_seen.insert(res_text, r.clone());
+                        r
+                    }
+                };
                 let refs: Vec<InputDecl> = d
                     .inputs
                     .values()
@@ -458,6 +535,7 @@ impl Graph {
                     stage: decl.stage.clone(),
                     params_bytes: params.canonical_bytes().into_boxed_slice(),
                     sources,
+                    resources,
                     inputs,
                     outputs,
                     line: decl.line,
