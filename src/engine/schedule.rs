@@ -1,19 +1,22 @@
-//! The dynamic scheduler: resolves cache hits without running anything, runs dirty nodes on
-//! a worker pool as soon as their inputs' digests are known, keeps going past failures, stops
-//! cleanly on interrupt, and records every completed node before reporting it.
+//! The dynamic scheduler: resolves cache hits without running anything, hands dirty nodes to
+//! an [`Executor`] as soon as their inputs' digests are known, keeps going past failures,
+//! stops cleanly on interrupt, and records every completed node before reporting it.
+//!
+//! It is the only writer of the action log: executors report what a job produced (outputs,
+//! log, timings, where it ran) and the scheduler turns that into the [`ActionRecord`].
 use super::digest::Digest;
 use super::dirty::DirtyReason;
-use super::exec::local::{InputSrc, Job, JobResult, Pool};
+use super::exec::{Executor, Finished, InputSrc, Job, JobInputs, JobResult, LocalExecutor};
 use super::graph::{Graph, NodeId};
 use super::key::{KeyInputs, node_key};
 use super::record::{ActionRecord, ExecutedNode, FailedNode, InputRecord, OutputRecord, RunRecord};
 use super::store::Store;
 use super::store::actions::{ActionLog, OutRef};
-use super::time::{host_name, unix_ms, utc_stamp};
+use super::time::{unix_ms, utc_stamp};
 use std::collections::{HashMap, VecDeque};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// How to run.
 #[derive(Debug, Clone)]
@@ -204,7 +207,10 @@ fn forced(graph: &Graph, i: NodeId, force: &[String]) -> bool {
         .any(|p| super::graph::template::glob_match(p, &graph.nodes[i].path))
 }
 
-/// Runs the graph against the store.
+/// How long the scheduler waits for a result before it looks at the interrupt flag again.
+const POLL: Duration = Duration::from_millis(25);
+
+/// Runs the graph against the store on the local thread pool (`opts.jobs` threads).
 pub fn run(
     graph: &Graph,
     store: &mut Store,
@@ -212,416 +218,504 @@ pub fn run(
     cancel: &AtomicBool,
     obs: &dyn Observer,
 ) -> RunReport {
-    let t0 = Instant::now();
-    let started_unix_ms = unix_ms();
-    let run_id = format!("{}-{}", utc_stamp(started_unix_ms), std::process::id());
-    let host = host_name();
-    let n = graph.nodes.len();
-    obs.planned(n);
+    let mut exec = LocalExecutor::new(opts.jobs, store.blobs.clone(), store.root.join("tmp"));
+    run_with(graph, store, opts, cancel, obs, &mut exec)
+}
 
-    let mut waiting: Vec<u32> = graph
-        .nodes
-        .iter()
-        .map(|nd| {
-            let mut srcs = nd.inputs.iter().flat_map(|b| b.sources.iter().map(|s| s.0));
-            match (srcs.next(), srcs.next()) {
-                (None, _) => 0,
-                (Some(_), None) => 1,
-                (Some(a), Some(b)) => {
-                    let mut ps: Vec<NodeId> = [a, b].into_iter().chain(srcs).collect();
-                    ps.sort_unstable();
-                    ps.dedup();
-                    ps.len() as u32
+/// Runs the graph against the store, executing dirty nodes on `exec`.
+pub fn run_with(
+    graph: &Graph,
+    store: &mut Store,
+    opts: &RunOptions,
+    cancel: &AtomicBool,
+    obs: &dyn Observer,
+    exec: &mut dyn Executor,
+) -> RunReport {
+    let mut s = Scheduler::new(graph, &mut store.actions, opts, cancel, obs, exec);
+    s.drive();
+    s.finish()
+}
+
+/// The state of one run: what each node waits for, what it resolved to, what is running.
+struct Scheduler<'a> {
+    graph: &'a Graph,
+    actions: &'a mut ActionLog,
+    opts: &'a RunOptions,
+    cancel: &'a AtomicBool,
+    obs: &'a dyn Observer,
+    exec: &'a mut dyn Executor,
+    t0: Instant,
+    started_unix_ms: u64,
+    run_id: String,
+    /// Producers each node still waits for.
+    waiting: Vec<u32>,
+    /// Output refs of resolved nodes.
+    outs: Vec<Option<Box<[OutRef]>>>,
+    outcomes: Vec<Option<Outcome>>,
+    /// Whether a node's dependants have been told it is done.
+    notified: Vec<bool>,
+    /// Nodes waiting for a producer that reruns because their input was unreadable.
+    rerun_waiters: HashMap<NodeId, Vec<NodeId>>,
+    /// Keys being computed, with the nodes that need the same work and wait for it (two
+    /// nodes with one key, e.g. variants sharing a settled state, run the work once).
+    in_flight: HashMap<Digest, Vec<NodeId>>,
+    corrupt_reason: HashMap<NodeId, String>,
+    ready: VecDeque<NodeId>,
+    /// Jobs submitted and not yet back.
+    running: usize,
+    /// Whether the interrupt has been passed on to the executor.
+    cancel_sent: bool,
+    log_errors: Vec<String>,
+}
+
+impl<'a> Scheduler<'a> {
+    fn new(
+        graph: &'a Graph,
+        actions: &'a mut ActionLog,
+        opts: &'a RunOptions,
+        cancel: &'a AtomicBool,
+        obs: &'a dyn Observer,
+        exec: &'a mut dyn Executor,
+    ) -> Scheduler<'a> {
+        let started_unix_ms = unix_ms();
+        let n = graph.nodes.len();
+        obs.planned(n);
+        let waiting: Vec<u32> = graph
+            .nodes
+            .iter()
+            .map(|nd| {
+                let mut srcs = nd.inputs.iter().flat_map(|b| b.sources.iter().map(|s| s.0));
+                match (srcs.next(), srcs.next()) {
+                    (None, _) => 0,
+                    (Some(_), None) => 1,
+                    (Some(a), Some(b)) => {
+                        let mut ps: Vec<NodeId> = [a, b].into_iter().chain(srcs).collect();
+                        ps.sort_unstable();
+                        ps.dedup();
+                        ps.len() as u32
+                    }
                 }
-            }
-        })
-        .collect();
-    let mut outs: Vec<Option<Box<[OutRef]>>> = vec![None; n];
-    let mut outcomes: Vec<Option<Outcome>> = vec![None; n];
-    let mut notified = vec![false; n];
-    let mut rerun_waiters: HashMap<NodeId, Vec<NodeId>> = HashMap::new();
-    // Keys being computed, with the nodes that need the same work and wait for it (two
-    // nodes with one key, e.g. variants sharing a settled state, run the work once).
-    let mut in_flight: HashMap<Digest, Vec<NodeId>> = HashMap::new();
-    let mut corrupt_reason: HashMap<NodeId, String> = HashMap::new();
-    let mut ready: VecDeque<NodeId> = (0..n).filter(|&i| waiting[i] == 0).collect();
-    let mut running = 0usize;
-    let mut log_errors: Vec<String> = Vec::new();
-    let scratch = store.root.join("tmp");
+            })
+            .collect();
+        let ready = (0..n).filter(|&i| waiting[i] == 0).collect();
+        Scheduler {
+            graph,
+            actions,
+            opts,
+            cancel,
+            obs,
+            exec,
+            t0: Instant::now(),
+            started_unix_ms,
+            run_id: format!("{}-{}", utc_stamp(started_unix_ms), std::process::id()),
+            waiting,
+            outs: vec![None; n],
+            outcomes: vec![None; n],
+            notified: vec![false; n],
+            rerun_waiters: HashMap::new(),
+            in_flight: HashMap::new(),
+            corrupt_reason: HashMap::new(),
+            ready,
+            running: 0,
+            cancel_sent: false,
+            log_errors: Vec::new(),
+        }
+    }
 
-    let Store { blobs, actions, .. } = store;
-    let blobs = &*blobs;
-    std::thread::scope(|scope| {
-        // Workers start with the first dirty node: a no-op rerun spawns no threads.
-        let mut pool: Option<Pool> = None;
+    /// Resolves what is ready, waits for a result, repeats until nothing runs.
+    fn drive(&mut self) {
         loop {
-            // Resolve everything that is ready: hits inline, misses to the pool.
-            while let Some(i) = ready.pop_front() {
-                if cancel.load(Ordering::Relaxed) {
-                    break;
-                }
-                let (key, named) = key_of(graph, &outs, i);
-                let force = forced(graph, i, &opts.force);
-                let corrupt = corrupt_reason.remove(&i);
-                if !force
-                    && corrupt.is_none()
-                    && let Some(e) = actions.get(&key)
-                {
-                    outs[i] = Some(e.outputs.clone());
-                    outcomes[i] = Some(Outcome::Cached);
-                    if let Err(e) = actions.alias(&graph.nodes[i].path, &key) {
-                        log_errors.push(e.to_string());
-                    }
-                    obs.cached(&graph.nodes[i].path);
-                    complete(
-                        graph,
-                        i,
-                        &mut waiting,
-                        &mut notified,
-                        &mut rerun_waiters,
-                        &mut ready,
-                    );
-                    continue;
-                }
-                let why = if force {
-                    vec![DirtyReason::Forced]
-                } else if let Some(detail) = corrupt {
-                    vec![DirtyReason::CacheCorrupt { detail }]
-                } else {
-                    let digests: Vec<Vec<Digest>> = named.into_iter().map(|(_, d)| d).collect();
-                    dirty_reasons(graph, actions, i, &key, &digests)
-                };
-                // Inputs: inline payloads now (the log is ours), blob files on the worker.
-                let mut inputs = Vec::with_capacity(graph.nodes[i].inputs.len());
-                let mut bad: Option<(NodeId, String)> = None;
-                for b in &graph.nodes[i].inputs {
-                    let mut srcs = Vec::with_capacity(b.sources.len());
-                    for &(p, o) in &b.sources {
-                        let r = outs[p].as_ref().expect("resolved")[o];
-                        match actions.inline(&r) {
-                            Some(Ok(bytes)) => srcs.push(InputSrc::Bytes(Arc::new(bytes))),
-                            Some(Err(d)) => bad = Some((p, d)),
-                            None => srcs.push(InputSrc::Blob {
-                                digest: r.digest,
-                                producer: p,
-                            }),
-                        }
-                    }
-                    inputs.push((b.name.clone(), srcs));
-                }
-                if let Some((p, detail)) = bad {
-                    recompute(
-                        graph,
-                        actions,
-                        &outs,
-                        p,
-                        i,
-                        detail,
-                        &mut rerun_waiters,
-                        &mut corrupt_reason,
-                        &mut ready,
-                        &mut log_errors,
-                    );
-                    continue;
-                }
-                if let Some(parked) = in_flight.get_mut(&key) {
-                    parked.push(i);
-                    continue;
-                }
-                in_flight.insert(key, Vec::new());
-                obs.started(&graph.nodes[i].path, &why);
-                running += 1;
-                let pool = pool.get_or_insert_with(|| {
-                    Pool::spawn(scope, opts.jobs, graph, blobs, &scratch, cancel)
-                });
-                let _ = pool.jobs.send(Job {
-                    node: i,
-                    key,
-                    why,
-                    inputs,
-                });
-            }
-            if running == 0 {
+            self.resolve_ready();
+            if self.running == 0 {
                 break;
             }
-            let Some(Ok(res)) = pool.as_ref().map(|p| p.results.recv()) else {
-                break;
-            };
-            running -= 1;
+            let Some(res) = self.wait() else { break };
+            self.running -= 1;
             match res {
-                JobResult::Done {
-                    job,
-                    outputs,
-                    log,
-                    flags,
-                    started_unix_ms,
-                    duration_ms,
-                } => {
-                    let i = job.node;
-                    let nd = &graph.nodes[i];
-                    let rec = ActionRecord {
-                        key: job.key,
-                        node: nd.path.clone(),
-                        stage: nd.stage.name().to_string(),
-                        stage_version: nd.stage.version(),
-                        params: nd.params(),
-                        inputs: nd
-                            .inputs
-                            .iter()
-                            .map(|b| InputRecord {
-                                name: b.name.clone(),
-                                producers: b
-                                    .sources
-                                    .iter()
-                                    .map(|&(p, _)| graph.nodes[p].path.clone())
-                                    .collect(),
-                                digests: b
-                                    .sources
-                                    .iter()
-                                    .map(|&(p, o)| outs[p].as_ref().expect("resolved")[o].digest)
-                                    .collect(),
-                            })
-                            .collect(),
-                        outputs: nd
-                            .outputs
-                            .iter()
-                            .zip(&outputs)
-                            .map(|(s, p)| OutputRecord {
-                                name: s.name.clone(),
-                                ty: s.ty.clone(),
-                                digest: p.digest,
-                                size: p.size,
-                            })
-                            .collect(),
-                        started_unix_ms,
-                        duration_ms,
-                        executor: "local".into(),
-                        host: host.clone(),
-                        log,
-                        why: job.why.clone(),
-                        run_id: run_id.clone(),
-                        flags: flags.clone(),
-                    };
-                    let inline: Vec<Option<&[u8]>> =
-                        outputs.iter().map(|p| p.inline.as_deref()).collect();
-                    if let Err(e) = actions.put(&rec, &inline) {
-                        for p in in_flight.remove(&job.key).unwrap_or_default() {
-                            outcomes[p] = Some(Outcome::Failed {
-                                error: format!("cannot record the result: {e}"),
-                                log_tail: None,
-                            });
-                        }
-                        outcomes[i] = Some(Outcome::Failed {
-                            error: format!("cannot record the result: {e}"),
-                            log_tail: None,
-                        });
-                        obs.finished(&nd.path, outcomes[i].as_ref().unwrap());
-                        continue;
-                    }
-                    let entry_outputs =
-                        actions.get(&job.key).expect("just written").outputs.clone();
-                    outs[i] = Some(entry_outputs.clone());
-                    for p in in_flight.remove(&job.key).unwrap_or_default() {
-                        outs[p] = Some(entry_outputs.clone());
-                        outcomes[p] = Some(Outcome::Cached);
-                        if let Err(e) = actions.alias(&graph.nodes[p].path, &job.key) {
-                            log_errors.push(e.to_string());
-                        }
-                        obs.cached(&graph.nodes[p].path);
-                        complete(
-                            graph,
-                            p,
-                            &mut waiting,
-                            &mut notified,
-                            &mut rerun_waiters,
-                            &mut ready,
-                        );
-                    }
-                    let oc = Outcome::Executed {
-                        why: job.why,
-                        duration_ms,
-                        flags,
-                    };
-                    obs.finished(&nd.path, &oc);
-                    outcomes[i] = Some(oc);
-                    complete(
-                        graph,
-                        i,
-                        &mut waiting,
-                        &mut notified,
-                        &mut rerun_waiters,
-                        &mut ready,
-                    );
-                }
+                JobResult::Done { job, done } => self.on_done(job, done),
                 JobResult::Failed {
                     job,
                     error,
                     log_tail,
-                } => {
-                    if cancel.load(Ordering::Relaxed) {
-                        // Stopped by the interrupt (stages abort on `cancel`): not run, not
-                        // failed, so its dependants are not run either rather than skipped.
-                        obs.finished(&graph.nodes[job.node].path, &Outcome::NotRun);
-                        continue;
-                    }
-                    for p in in_flight.remove(&job.key).unwrap_or_default() {
-                        let oc = Outcome::Failed {
-                            error: format!(
-                                "same work as {}, which failed: {error}",
-                                graph.nodes[job.node].path
-                            ),
-                            log_tail: log_tail.clone(),
-                        };
-                        obs.finished(&graph.nodes[p].path, &oc);
-                        outcomes[p] = Some(oc);
-                    }
-                    let oc = Outcome::Failed { error, log_tail };
-                    obs.finished(&graph.nodes[job.node].path, &oc);
-                    outcomes[job.node] = Some(oc);
-                }
+                } => self.on_failed(job, error, log_tail),
                 JobResult::InputCorrupt {
                     job,
-                    producer,
+                    digest,
                     detail,
-                } => {
-                    recompute(
-                        graph,
-                        actions,
-                        &outs,
-                        producer,
-                        job.node,
-                        detail,
-                        &mut rerun_waiters,
-                        &mut corrupt_reason,
-                        &mut ready,
-                        &mut log_errors,
-                    );
-                    // The parked duplicates wait for the producer too, then come back ready.
-                    let parked = in_flight.remove(&job.key).unwrap_or_default();
-                    rerun_waiters.entry(producer).or_default().extend(parked);
+                } => self.on_input_corrupt(job, digest, detail),
+            }
+        }
+    }
+
+    /// Resolves everything that is ready: hits here, misses to the executor.
+    fn resolve_ready(&mut self) {
+        while let Some(i) = self.ready.pop_front() {
+            if self.cancel.load(Ordering::Relaxed) {
+                break;
+            }
+            self.resolve(i);
+        }
+    }
+
+    /// One ready node: a cache hit, a duplicate of work in flight, or a job to submit.
+    fn resolve(&mut self, i: NodeId) {
+        let graph = self.graph;
+        let (key, named) = key_of(graph, &self.outs, i);
+        let force = forced(graph, i, &self.opts.force);
+        let corrupt = self.corrupt_reason.remove(&i);
+        if !force && corrupt.is_none() && self.cache_hit(i, &key) {
+            return;
+        }
+        let why = if force {
+            vec![DirtyReason::Forced]
+        } else if let Some(detail) = corrupt {
+            vec![DirtyReason::CacheCorrupt { detail }]
+        } else {
+            let digests: Vec<Vec<Digest>> = named.into_iter().map(|(_, d)| d).collect();
+            dirty_reasons(graph, self.actions, i, &key, &digests)
+        };
+        let inputs = match self.inputs_of(i) {
+            Ok(inputs) => inputs,
+            Err((p, detail)) => {
+                self.recompute(p, i, detail);
+                return;
+            }
+        };
+        if let Some(parked) = self.in_flight.get_mut(&key) {
+            parked.push(i);
+            return;
+        }
+        self.in_flight.insert(key, Vec::new());
+        self.submit(i, key, why, inputs);
+    }
+
+    /// Resolves `i` from the action cache if `key` is there.
+    fn cache_hit(&mut self, i: NodeId, key: &Digest) -> bool {
+        let Some(e) = self.actions.get(key) else {
+            return false;
+        };
+        self.outs[i] = Some(e.outputs.clone());
+        self.outcomes[i] = Some(Outcome::Cached);
+        self.alias(i, key);
+        self.obs.cached(&self.graph.nodes[i].path);
+        self.complete(i);
+        true
+    }
+
+    /// Records that node `i` resolved to `key` (an existing result).
+    fn alias(&mut self, i: NodeId, key: &Digest) {
+        if let Err(e) = self.actions.alias(&self.graph.nodes[i].path, key) {
+            self.log_errors.push(e.to_string());
+        }
+    }
+
+    /// Node `i`'s inputs: inline payloads now (the log is ours), blob files on the worker.
+    /// `Err` names a producer whose inline payload is corrupt.
+    fn inputs_of(&self, i: NodeId) -> Result<JobInputs, (NodeId, String)> {
+        let mut inputs = Vec::with_capacity(self.graph.nodes[i].inputs.len());
+        let mut bad = None;
+        for b in &self.graph.nodes[i].inputs {
+            let mut srcs = Vec::with_capacity(b.sources.len());
+            for &(p, o) in &b.sources {
+                let r = self.outs[p].as_ref().expect("resolved")[o];
+                match self.actions.inline(&r) {
+                    Some(Ok(bytes)) => srcs.push(InputSrc::Bytes(Arc::new(bytes))),
+                    Some(Err(d)) => bad = Some((p, d)),
+                    None => srcs.push(InputSrc::Blob {
+                        digest: r.digest,
+                        producer: p,
+                    }),
+                }
+            }
+            inputs.push((b.name.clone(), srcs));
+        }
+        match bad {
+            Some(b) => Err(b),
+            None => Ok(inputs),
+        }
+    }
+
+    /// Hands node `i` to the executor.
+    fn submit(&mut self, i: NodeId, key: Digest, why: Vec<DirtyReason>, inputs: JobInputs) {
+        let nd = &self.graph.nodes[i];
+        self.obs.started(&nd.path, &why);
+        self.running += 1;
+        self.exec.submit(Job {
+            node: i,
+            path: nd.path.clone(),
+            stage: nd.stage.clone(),
+            params_bytes: nd.params_bytes.clone(),
+            n_outputs: nd.outputs.len(),
+            key,
+            why,
+            inputs,
+        });
+    }
+
+    /// The next result, passing an interrupt on to the executor while waiting. `None` when
+    /// the executor can deliver no more.
+    fn wait(&mut self) -> Option<JobResult> {
+        loop {
+            if !self.cancel_sent && self.cancel.load(Ordering::Relaxed) {
+                self.exec.cancel();
+                self.cancel_sent = true;
+            }
+            match self.exec.next(POLL) {
+                Ok(Some(r)) => return Some(r),
+                Ok(None) => {}
+                Err(e) => {
+                    self.log_errors.push(e.to_string());
+                    return None;
                 }
             }
         }
-        drop(pool);
-    });
-    if let Err(e) = actions.sync() {
-        log_errors.push(format!("fsync actions.log: {e}"));
     }
 
-    // Skipped = downstream of failures; NotRun = anything else unresolved.
-    let failed: Vec<NodeId> = (0..n)
-        .filter(|&i| matches!(outcomes[i], Some(Outcome::Failed { .. })))
-        .collect();
-    for &f in &failed {
-        for d in graph.downstream(&[f]) {
-            if outcomes[d].is_none() {
-                outcomes[d] = Some(Outcome::Skipped {
-                    failed_upstream: graph.nodes[f].path.clone(),
+    /// The provenance record of a finished job.
+    fn action_record(&self, job: &Job, done: &Finished) -> ActionRecord {
+        let graph = self.graph;
+        let outs = &self.outs;
+        let i = job.node;
+        let nd = &graph.nodes[i];
+        let outputs = &done.outputs;
+        ActionRecord {
+            key: job.key,
+            node: nd.path.clone(),
+            stage: nd.stage.name().to_string(),
+            stage_version: nd.stage.version(),
+            params: nd.params(),
+            inputs: nd
+                .inputs
+                .iter()
+                .map(|b| InputRecord {
+                    name: b.name.clone(),
+                    producers: b
+                        .sources
+                        .iter()
+                        .map(|&(p, _)| graph.nodes[p].path.clone())
+                        .collect(),
+                    digests: b
+                        .sources
+                        .iter()
+                        .map(|&(p, o)| outs[p].as_ref().expect("resolved")[o].digest)
+                        .collect(),
+                })
+                .collect(),
+            outputs: nd
+                .outputs
+                .iter()
+                .zip(outputs)
+                .map(|(s, p)| OutputRecord {
+                    name: s.name.clone(),
+                    ty: s.ty.clone(),
+                    digest: p.digest,
+                    size: p.size,
+                })
+                .collect(),
+            started_unix_ms: done.started_unix_ms,
+            duration_ms: done.duration_ms,
+            executor: done.executor.clone(),
+            host: done.host.clone(),
+            log: done.log,
+            why: job.why.clone(),
+            run_id: self.run_id.clone(),
+            flags: done.flags.clone(),
+        }
+    }
+
+    /// A job ran: record it, then resolve it and the nodes parked on the same key.
+    fn on_done(&mut self, job: Job, done: Finished) {
+        let graph = self.graph;
+        let i = job.node;
+        let rec = self.action_record(&job, &done);
+        let inline: Vec<Option<&[u8]>> = done.outputs.iter().map(|p| p.inline.as_deref()).collect();
+        if let Err(e) = self.actions.put(&rec, &inline) {
+            for p in self.in_flight.remove(&job.key).unwrap_or_default() {
+                self.outcomes[p] = Some(Outcome::Failed {
+                    error: format!("cannot record the result: {e}"),
+                    log_tail: None,
                 });
+            }
+            let oc = Outcome::Failed {
+                error: format!("cannot record the result: {e}"),
+                log_tail: None,
+            };
+            self.obs.finished(&graph.nodes[i].path, &oc);
+            self.outcomes[i] = Some(oc);
+            return;
+        }
+        let entry_outputs = self
+            .actions
+            .get(&job.key)
+            .expect("just written")
+            .outputs
+            .clone();
+        self.outs[i] = Some(entry_outputs.clone());
+        for p in self.in_flight.remove(&job.key).unwrap_or_default() {
+            self.outs[p] = Some(entry_outputs.clone());
+            self.outcomes[p] = Some(Outcome::Cached);
+            self.alias(p, &job.key);
+            self.obs.cached(&graph.nodes[p].path);
+            self.complete(p);
+        }
+        let oc = Outcome::Executed {
+            why: job.why,
+            duration_ms: done.duration_ms,
+            flags: done.flags,
+        };
+        self.obs.finished(&graph.nodes[i].path, &oc);
+        self.outcomes[i] = Some(oc);
+        self.complete(i);
+    }
+
+    /// A job failed: it and the nodes parked on the same key fail (not run if interrupted).
+    fn on_failed(&mut self, job: Job, error: String, log_tail: Option<String>) {
+        let graph = self.graph;
+        if self.cancel.load(Ordering::Relaxed) {
+            // Stopped by the interrupt (stages abort on `cancel`): not run, not failed, so
+            // its dependants are not run either rather than skipped.
+            self.obs
+                .finished(&graph.nodes[job.node].path, &Outcome::NotRun);
+            return;
+        }
+        for p in self.in_flight.remove(&job.key).unwrap_or_default() {
+            let oc = Outcome::Failed {
+                error: format!(
+                    "same work as {}, which failed: {error}",
+                    graph.nodes[job.node].path
+                ),
+                log_tail: log_tail.clone(),
+            };
+            self.obs.finished(&graph.nodes[p].path, &oc);
+            self.outcomes[p] = Some(oc);
+        }
+        let oc = Outcome::Failed { error, log_tail };
+        self.obs.finished(&graph.nodes[job.node].path, &oc);
+        self.outcomes[job.node] = Some(oc);
+    }
+
+    /// A job's input blob was unreadable: rerun its producer, then the job.
+    fn on_input_corrupt(&mut self, job: Job, digest: Digest, detail: String) {
+        let Some(producer) = job.producer_of(&digest) else {
+            let error = format!("input {} is unreadable: {detail}", digest.short());
+            return self.on_failed(job, error, None);
+        };
+        self.recompute(producer, job.node, detail);
+        // The parked duplicates wait for the producer too, then come back ready.
+        let parked = self.in_flight.remove(&job.key).unwrap_or_default();
+        self.rerun_waiters
+            .entry(producer)
+            .or_default()
+            .extend(parked);
+    }
+
+    /// Marks `i` done and readies dependants (or, after a corrupt-input rerun, the waiters).
+    fn complete(&mut self, i: NodeId) {
+        if let Some(ws) = self.rerun_waiters.remove(&i) {
+            self.ready.extend(ws);
+        }
+        if std::mem::replace(&mut self.notified[i], true) {
+            return;
+        }
+        for &d in &self.graph.dependants[i] {
+            self.waiting[d] -= 1;
+            if self.waiting[d] == 0 {
+                self.ready.push_back(d);
             }
         }
     }
-    let outcomes: Vec<Outcome> = outcomes
-        .into_iter()
-        .map(|o| o.unwrap_or(Outcome::NotRun))
-        .collect();
-    let mut record = RunRecord {
-        run_id,
-        graph: graph.file.display().to_string(),
-        started_unix_ms,
-        elapsed_ms: 0.0,
-        executed: Vec::new(),
-        cached: 0,
-        failed: Vec::new(),
-        skipped: Vec::new(),
-        interrupted: cancel.load(Ordering::Relaxed),
-        not_run: Vec::new(),
-    };
-    for (i, o) in outcomes.iter().enumerate() {
-        if let Outcome::Cached = o {
-            record.cached += 1;
-            continue;
-        }
-        let path = graph.nodes[i].path.clone();
-        match o {
-            Outcome::Cached => {}
-            Outcome::Executed {
-                why,
-                duration_ms,
-                flags,
-            } => record.executed.push(ExecutedNode {
-                path,
-                why: why.iter().map(|w| w.to_string()).collect(),
-                duration_ms: *duration_ms,
-                flags: flags.clone(),
-            }),
-            Outcome::Failed { error, log_tail } => record.failed.push(FailedNode {
-                path,
-                error: error.clone(),
-                log_tail: log_tail.clone(),
-            }),
-            Outcome::Skipped { .. } => record.skipped.push(path),
-            Outcome::NotRun => record.not_run.push(path),
-        }
-    }
-    for e in log_errors {
-        record.failed.push(FailedNode {
-            path: "(store)".into(),
-            error: e,
-            log_tail: None,
-        });
-    }
-    record.elapsed_ms = t0.elapsed().as_secs_f64() * 1e3;
-    RunReport { record, outcomes }
-}
 
-/// Marks `i` done and readies dependants (or, after a corrupt-input rerun, the waiters).
-fn complete(
-    graph: &Graph,
-    i: NodeId,
-    waiting: &mut [u32],
-    notified: &mut [bool],
-    rerun_waiters: &mut HashMap<NodeId, Vec<NodeId>>,
-    ready: &mut VecDeque<NodeId>,
-) {
-    if let Some(ws) = rerun_waiters.remove(&i) {
-        ready.extend(ws);
-    }
-    if std::mem::replace(&mut notified[i], true) {
-        return;
-    }
-    for &d in &graph.dependants[i] {
-        waiting[d] -= 1;
-        if waiting[d] == 0 {
-            ready.push_back(d);
+    /// An input of `consumer` produced by `producer` was unreadable: drop the producer's
+    /// entry, rerun it, and make `consumer` wait for it.
+    fn recompute(&mut self, producer: NodeId, consumer: NodeId, detail: String) {
+        let (key, _) = key_of(self.graph, &self.outs, producer);
+        if let Err(e) = self.actions.tombstone(&key) {
+            self.log_errors.push(e.to_string());
+        }
+        let waiters = self.rerun_waiters.entry(producer).or_default();
+        let first = waiters.is_empty();
+        waiters.push(consumer);
+        if first {
+            self.corrupt_reason.insert(producer, detail);
+            self.ready.push_back(producer);
         }
     }
-}
 
-/// An input of `consumer` produced by `producer` was unreadable: drop the producer's entry,
-/// rerun it, and make `consumer` wait for it.
-#[allow(clippy::too_many_arguments)]
-fn recompute(
-    graph: &Graph,
-    actions: &mut ActionLog,
-    outs: &[Option<Box<[OutRef]>>],
-    producer: NodeId,
-    consumer: NodeId,
-    detail: String,
-    rerun_waiters: &mut HashMap<NodeId, Vec<NodeId>>,
-    corrupt_reason: &mut HashMap<NodeId, String>,
-    ready: &mut VecDeque<NodeId>,
-    log_errors: &mut Vec<String>,
-) {
-    let (key, _) = key_of(graph, outs, producer);
-    if let Err(e) = actions.tombstone(&key) {
-        log_errors.push(e.to_string());
+    /// Dependants of failed nodes are skipped.
+    fn skip_dependants(&mut self) {
+        let graph = self.graph;
+        let failed: Vec<NodeId> = (0..graph.nodes.len())
+            .filter(|&i| matches!(self.outcomes[i], Some(Outcome::Failed { .. })))
+            .collect();
+        for &f in &failed {
+            for d in graph.downstream(&[f]) {
+                if self.outcomes[d].is_none() {
+                    self.outcomes[d] = Some(Outcome::Skipped {
+                        failed_upstream: graph.nodes[f].path.clone(),
+                    });
+                }
+            }
+        }
     }
-    let waiters = rerun_waiters.entry(producer).or_default();
-    let first = waiters.is_empty();
-    waiters.push(consumer);
-    if first {
-        corrupt_reason.insert(producer, detail);
-        ready.push_back(producer);
+
+    /// Syncs the log and builds the report (anything unresolved was not run).
+    fn finish(mut self) -> RunReport {
+        if let Err(e) = self.actions.sync() {
+            self.log_errors.push(format!("fsync actions.log: {e}"));
+        }
+        self.skip_dependants();
+        let graph = self.graph;
+        let outcomes: Vec<Outcome> = std::mem::take(&mut self.outcomes)
+            .into_iter()
+            .map(|o| o.unwrap_or(Outcome::NotRun))
+            .collect();
+        let mut record = RunRecord {
+            run_id: self.run_id,
+            graph: graph.file.display().to_string(),
+            started_unix_ms: self.started_unix_ms,
+            elapsed_ms: 0.0,
+            executed: Vec::new(),
+            cached: 0,
+            failed: Vec::new(),
+            skipped: Vec::new(),
+            interrupted: self.cancel.load(Ordering::Relaxed),
+            not_run: Vec::new(),
+        };
+        for (i, o) in outcomes.iter().enumerate() {
+            if let Outcome::Cached = o {
+                record.cached += 1;
+                continue;
+            }
+            let path = graph.nodes[i].path.clone();
+            match o {
+                Outcome::Cached => {}
+                Outcome::Executed {
+                    why,
+                    duration_ms,
+                    flags,
+                } => record.executed.push(ExecutedNode {
+                    path,
+                    why: why.iter().map(|w| w.to_string()).collect(),
+                    duration_ms: *duration_ms,
+                    flags: flags.clone(),
+                }),
+                Outcome::Failed { error, log_tail } => record.failed.push(FailedNode {
+                    path,
+                    error: error.clone(),
+                    log_tail: log_tail.clone(),
+                }),
+                Outcome::Skipped { .. } => record.skipped.push(path),
+                Outcome::NotRun => record.not_run.push(path),
+            }
+        }
+        for e in self.log_errors {
+            record.failed.push(FailedNode {
+                path: "(store)".into(),
+                error: e,
+                log_tail: None,
+            });
+        }
+        record.elapsed_ms = self.t0.elapsed().as_secs_f64() * 1e3;
+        RunReport { record, outcomes }
     }
 }

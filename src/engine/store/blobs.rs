@@ -20,7 +20,8 @@ pub enum BlobError {
     Io { digest: String, source: io::Error },
 }
 
-/// The blob directory of a store.
+/// The blob directory of a store (cheap to clone: paths and flags).
+#[derive(Debug, Clone)]
 pub struct Blobs {
     dir: PathBuf,
     tmp: PathBuf,
@@ -46,6 +47,11 @@ impl Blobs {
             writer: false,
             ..Blobs::new(root, false)
         }
+    }
+
+    /// Whether blob writes are fsynced.
+    pub fn durable(&self) -> bool {
+        self.durable
     }
 
     /// Path of the blob holding `d`.
