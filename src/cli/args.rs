@@ -33,6 +33,24 @@ pub enum Cmd {
     Cache(CacheArgs),
     /// List the stage kinds graph files may use.
     Stages,
+    /// Run one job directory written by a process or cluster executor (not for humans).
+    #[command(hide = true)]
+    Worker(WorkerArgs),
+}
+
+/// Where `dag run` executes dirty nodes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ExecutorKind {
+    /// Worker threads in this process.
+    Local,
+    /// One child `dag worker` process per node (the job-directory protocol).
+    Process,
+}
+
+#[derive(Args)]
+pub struct WorkerArgs {
+    /// The job directory (holds the `job` file; receives the `result` file).
+    pub job_dir: PathBuf,
 }
 
 #[derive(Args, Clone)]
@@ -47,9 +65,12 @@ pub struct RunArgs {
     pub graph: PathBuf,
     #[command(flatten)]
     pub store: StoreArg,
-    /// Worker threads (default: the number of CPUs).
+    /// Nodes run at once: worker threads or processes (default: the number of CPUs).
     #[arg(short, long)]
     pub jobs: Option<usize>,
+    /// Where dirty nodes run.
+    #[arg(long, value_enum, default_value_t = ExecutorKind::Local)]
+    pub executor: ExecutorKind,
     /// Fail at once if another dag process holds the store, instead of waiting.
     #[arg(long)]
     pub no_wait: bool,

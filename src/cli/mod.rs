@@ -2,6 +2,8 @@
 //!
 //! Exit codes: 0 success · 1 a node failed (or `cache verify` found corruption) · 2 bad
 //! usage or a refused graph file · 3 the store is locked (`--no-wait`) · 130 interrupted.
+//! `dag worker` adds 2 for an unusable job directory or a stage this binary lacks, and 4
+//! for a missing or corrupt input blob (see [`crate::engine::exec::worker::WorkerExit`]).
 mod args;
 mod cache;
 mod explain;
@@ -12,6 +14,7 @@ mod output;
 mod run;
 mod show;
 mod status;
+mod worker;
 
 use args::{Cli, Cmd};
 use clap::Parser;
@@ -102,6 +105,7 @@ pub fn main() -> i32 {
         Cmd::Gc(a) => gc::gc(a),
         Cmd::Cache(a) => cache::cache(a),
         Cmd::Stages => graph::stages(),
+        Cmd::Worker(a) => worker::worker(a),
     };
     match result {
         Ok(code) => code,

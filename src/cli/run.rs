@@ -1,9 +1,10 @@
 //! `dag run`: load and validate the graph, lock the store, run, write the run record.
-use super::args::RunArgs;
+use super::args::{ExecutorKind, RunArgs};
 use super::output::{emit, emit_json};
 use super::{CliError, exit};
 use crate::engine::dirty::{DirtyReason, render};
-use crate::engine::schedule::{Observer, Outcome, RunOptions};
+use crate::engine::exec::{Executor, LocalExecutor, ProcessExecutor};
+use crate::engine::schedule::{Observer, Outcome, RunOptions, run_with};
 use crate::engine::{Graph, Store};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
@@ -93,7 +94,22 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
     if let Some(j) = a.jobs {
         opts.jobs = j.max(1);
     }
-    let report = crate::engine::run(&graph, &mut store, &opts, &CANCEL, &obs);
+    let mut exec: Box<dyn Executor> = match a.executor {
+        ExecutorKind::Local => Box::new(LocalExecutor::new(
+            opts.jobs,
+            store.blobs.clone(),
+            store.root.join("tmp"),
+        )),
+        ExecutorKind::Process => {
+            let exe = std::env::current_exe()
+                .map_err(|e| anyhow::anyhow!("cannot find the dag binary to run workers: {e}"))?;
+            let exec = ProcessExecutor::new(opts.jobs, &store, exe)
+                .map_err(|e| anyhow::anyhow!("{}: {e}", store.root.display()))?;
+            Box::new(exec)
+        }
+    };
+    let report = run_with(&graph, &mut store, &opts, &CANCEL, &obs, &mut *exec);
+    drop(exec);
     obs.bar.finish_and_clear();
     let rec = &report.record;
     if let Err(e) = store.put_run(rec) {
