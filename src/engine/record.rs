@@ -35,7 +35,7 @@ pub struct ActionRecord {
     /// Unix time, ms.
     pub started_unix_ms: u64,
     pub duration_ms: f64,
-    /// `local` or `slurm:<jobid>`.
+    /// The executor that ran it: `local`, `process` or `slurm:<jobid>`.
     pub executor: String,
     pub host: String,
     /// Digest of the stdout/stderr log blob, when the stage produced one.

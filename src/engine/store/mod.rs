@@ -6,6 +6,7 @@
 //! cache/blobs/ab/cd…    payloads larger than actions::INLINE_MAX, see [`blobs`]
 //! cache/runs/<id>.json  one run record per `dag run`
 //! cache/tmp/            temp files and scratch dirs; swept when a writer opens the store
+//! cache/tmp/jobs/<id>/  job directories of the process executor (see `exec::worker`)
 //! ```
 pub mod actions;
 pub mod atomic;
