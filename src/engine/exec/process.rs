@@ -8,6 +8,7 @@
 //! read. At most `n` children run at once; the rest wait in a queue.
 use super::worker::{self, CANCEL_FILE, JobFile, JobItem, LOG_FILE, WorkerResult};
 use super::{ExecError, Executor, Finished, InputSrc, Job, JobResult};
+use crate::engine::builtin::command::tail;
 use crate::engine::digest::Digest;
 use crate::engine::store::Store;
 use crate::engine::store::blobs::Blobs;
@@ -215,13 +216,6 @@ impl ProcessExecutor {
         }
         Ok(())
     }
-}
-
-/// The last `n` lines of a log.
-fn tail(log: &[u8], n: usize) -> String {
-    let text = String::from_utf8_lossy(log);
-    let lines: Vec<&str> = text.trim_end().lines().collect();
-    lines[lines.len().saturating_sub(n)..].join("\n")
 }
 
 impl Executor for ProcessExecutor {
