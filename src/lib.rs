@@ -8,6 +8,7 @@ pub mod cli;
 pub mod engine;
 pub mod export;
 pub mod occupant;
+pub mod rng;
 pub mod sim;
 pub mod stages;
 pub mod study;

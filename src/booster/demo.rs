@@ -2,31 +2,25 @@
 //! splitmix64-driven generator over the Table II ranges with simple linear Appendix B
 //! dependencies. NOT the study sampler (that lives in `study`); estimates throughout.
 
+use crate::rng;
+
 use super::spec::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide, Stiffness};
 
-/// splitmix64 (Steele, Lea, Flood 2014): tiny deterministic PRNG, no dependency.
+/// A splitmix64 stream ([`crate::rng::splitmix64`]) with the draws the generator needs.
 #[derive(Debug, Clone)]
-pub struct SplitMix64(pub u64);
+struct Draws(u64);
 
-impl SplitMix64 {
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
+impl Draws {
     /// Uniform in [0, 1).
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    fn unit(&mut self) -> f64 {
+        rng::unit_f64(rng::splitmix64(&mut self.0))
     }
     /// Uniform in [lo, hi).
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.unit()
     }
     /// Uniform index below n.
-    pub fn index(&mut self, n: usize) -> usize {
+    fn index(&mut self, n: usize) -> usize {
         (self.unit() * n as f64) as usize % n
     }
 }
@@ -64,11 +58,11 @@ pub fn reference_spec() -> BoosterSpec {
 /// `n` designs from `seed`: Table II ranges, categorical levels uniform, dependent values on
 /// linear maps of the independent ranges (estimate, like the study's rules), D with +-15 mm.
 pub fn demo_specs(seed: u64, n: usize) -> Vec<BoosterSpec> {
-    let mut r = SplitMix64(seed);
+    let mut r = Draws(seed);
     (0..n).map(|_| demo_spec(&mut r)).collect()
 }
 
-fn demo_spec(r: &mut SplitMix64) -> BoosterSpec {
+fn demo_spec(r: &mut Draws) -> BoosterSpec {
     // Table II ranges.
     let full = r.unit() < 0.5;
     let total = r.range(207.9, 405.7);
@@ -138,14 +132,6 @@ fn demo_spec(r: &mut SplitMix64) -> BoosterSpec {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn splitmix64_matches_reference_sequence() {
-        // Reference values of splitmix64 seeded with 0 (Vigna's splitmix64.c).
-        let mut r = SplitMix64(0);
-        assert_eq!(r.next_u64(), 0xE220_A839_7B1D_CDAF);
-        assert_eq!(r.next_u64(), 0x6E78_9E6A_A1B9_65F4);
-    }
 
     #[test]
     fn demo_specs_are_valid_and_deterministic() {

@@ -9,6 +9,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::rng;
+
 use crate::occupant::position::{SagittalFrame, SeatGeometry};
 use crate::occupant::surfaces::Surface;
 
@@ -58,17 +60,8 @@ pub struct SeatSample {
     pub seat: SeatGeometry,
 }
 
-/// splitmix64 step (deterministic PRNG, no external crate).
-fn splitmix64(state: &mut u64) -> u64 {
-    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
 fn uniform(state: &mut u64, lo: f64, hi: f64) -> f64 {
-    let u = (splitmix64(state) >> 11) as f64 / (1u64 << 53) as f64;
+    let u = rng::unit_f64(rng::splitmix64(state));
     lo + (hi - lo) * u
 }
 

@@ -3,9 +3,9 @@
 use super::error::StudyError;
 use super::estimates::RuleSettings;
 use super::params::ParamSpace;
-use super::rng::Rng;
 use super::rules::Realizer;
 use super::unit::{ContinuousCoord, UnitPoint};
+use crate::rng::Rng;
 
 /// A random LHS of `n` points: each continuous column holds one value in each of the `n`
 /// strata `[k/n, (k+1)/n)` (uniform inside it), each categorical column holds the levels

@@ -18,7 +18,6 @@ mod estimates;
 mod lhs;
 mod params;
 mod phi_p;
-mod rng;
 mod rules;
 mod sampler;
 mod unit;
@@ -33,7 +32,6 @@ pub use params::{
     Stiffness, table_ii,
 };
 pub use phi_p::{Metric, distance, min_distance, phi_p};
-pub use rng::{Rng, splitmix64};
 pub use rules::{Realizer, WideRegion, realize, wide_angle_range, wide_region};
 pub use sampler::{SamplerSettings, resample, sample};
 pub use unit::{ActiveMask, ContinuousCoord, LevelCoord, UnitPoint};

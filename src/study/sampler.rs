@@ -9,9 +9,9 @@ use super::estimates::RuleSettings;
 use super::lhs::latin_hypercube;
 use super::params::ParamSpace;
 use super::phi_p::Metric;
-use super::rng::Rng;
 use super::rules::Realizer;
 use super::unit::{ActiveMask, ContinuousCoord, UnitPoint, check_point};
+use crate::rng::Rng;
 
 /// Simulated-annealing settings (graph file `[study.sampler]`). Defaults follow DiceDesign's
 /// `maximinSA_LHS` (p = 50, geometric cooling c = 0.95; facts.md) with a scale-free

@@ -1,5 +1,9 @@
-//! Own deterministic PRNG: xoshiro256** seeded through splitmix64 (no `rand` crate, no
-//! global state), so a sample is a pure function of its seed on every platform.
+//! The crate's one deterministic PRNG: xoshiro256** seeded through splitmix64 (no `rand`
+//! crate, no global state), so a sample is a pure function of its seed on every platform.
+//!
+//! [`Rng`] is the generator (the study sampler, Latin hypercubes). [`splitmix64`] is its seed
+//! expander; test fixtures that need a plain splitmix64 stream step it directly and turn the
+//! bits into a float with [`unit_f64`].
 
 /// One step of splitmix64 (Steele, Lea & Flood 2014); used to expand a `u64` seed.
 pub fn splitmix64(state: &mut u64) -> u64 {
@@ -8,6 +12,11 @@ pub fn splitmix64(state: &mut u64) -> u64 {
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
     z ^ (z >> 31)
+}
+
+/// The top 53 bits of `bits` as a uniform float in [0, 1) (exact: a power-of-two scale).
+pub fn unit_f64(bits: u64) -> f64 {
+    (bits >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
 /// xoshiro256** 1.0 (Blackman & Vigna 2018): fast, 256-bit state, good statistical quality.
@@ -44,7 +53,7 @@ impl Rng {
 
     /// Uniform in [0, 1) with 53 random bits.
     pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+        unit_f64(self.next_u64())
     }
 
     /// Uniform integer in [0, n) without modulo bias (Lemire's method); `n` must be > 0.
@@ -78,6 +87,14 @@ mod tests {
         // Reference value of splitmix64 for seed 0 (Vigna's splitmix64.c): 0xE220A8397B1DCDAF.
         let mut s = 0u64;
         assert_eq!(splitmix64(&mut s), 0xE220_A839_7B1D_CDAF);
+    }
+
+    #[test]
+    fn splitmix64_matches_reference_sequence() {
+        // Reference values of splitmix64 seeded with 0 (Vigna's splitmix64.c).
+        let mut s = 0u64;
+        assert_eq!(splitmix64(&mut s), 0xE220_A839_7B1D_CDAF);
+        assert_eq!(splitmix64(&mut s), 0x6E78_9E6A_A1B9_65F4);
     }
 
     #[test]
