@@ -7,6 +7,7 @@ pub mod booster;
 pub mod cli;
 pub mod engine;
 pub mod export;
+pub mod geom;
 pub mod occupant;
 pub mod rng;
 pub mod sim;

@@ -6,9 +6,9 @@ use serde::{Deserialize, Serialize};
 
 use super::bench_settings::{AnchorPair, BenchSettings, FoamLaw, Retractor};
 use super::error::SettingsError;
-use super::geom::{P2, add, scale};
 use super::hex::{Side, cells_for, extrude, patch};
 use super::mesh::{Mesh, Part, PartRole};
+use crate::geom::p2::{P2, add, scale};
 
 /// One bench foam block: its occupant-side surface as a sagittal segment, extruded over the
 /// width symmetric about Y = 0, with the foam behind it.

@@ -6,7 +6,6 @@ use serde::{Deserialize, Serialize};
 
 use super::error::{Check, Rejection};
 use super::estimates::BoosterSettings;
-use super::geom::dist;
 use super::hex::{
     Block, Side, cells_for, extrude, grid_edge_range, join_i, patch, push_shells, side_quads,
 };
@@ -14,6 +13,7 @@ use super::materials::part_material;
 use super::mesh::{Mesh, Part, PartRole};
 use super::profile::Profile;
 use super::spec::Stiffness;
+use crate::geom::p2::dist;
 
 /// Counts and edge range of a booster mesh (for reports and the tests' bounds).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

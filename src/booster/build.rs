@@ -8,7 +8,6 @@ use super::body::{MeshStats, mesh_body, part_id};
 use super::checks::check_fit;
 use super::error::BoosterError;
 use super::estimates::BoosterSettings;
-use super::geom::P2;
 use super::guides::{Guides, guides};
 use super::isofix::{Isofix, isofix};
 use super::joint::{Joint, joint};
@@ -16,6 +15,7 @@ use super::materials::{MaterialSet, booster_materials};
 use super::mesh::{Mesh, PartRole};
 use super::profile::{Profile, build_profile};
 use super::spec::{BoosterSpec, Stiffness};
+use crate::geom::p2::P2;
 
 /// Booster surfaces for the embedded solver: sagittal polylines (global `[x_mm, z_mm]`)
 /// extruded over a width centred on Y = 0.

@@ -6,8 +6,8 @@
 use super::bench::Bench;
 use super::error::{Check, Rejection};
 use super::estimates::BoosterSettings;
-use super::geom::{P2, cross, dist, sub};
 use super::profile::Profile;
+use crate::geom::p2::{P2, cross, dist, sub};
 
 /// Geometric tolerance of the checks, mm.
 const TOL_MM: f64 = 1e-6;

@@ -1,8 +1,8 @@
 //! Structured hexahedral meshing: mapped quad patches in the sagittal plane, joined along
 //! shared seams, extruded laterally; boundary faces extracted with outward orientation.
 
-use super::geom::{P2, cross, lerp, sub};
 use super::mesh::{HEX_FACES, Mesh, MeshNode, Shell, Solid};
+use crate::geom::p2::{P2, cross, lerp, sub};
 
 /// A structured grid of sagittal points, `(ni + 1) x (nj + 1)`, index `i + j * (ni + 1)`.
 #[derive(Debug, Clone)]
@@ -239,12 +239,12 @@ pub fn grid_edge_range(grid: &Grid2, dy_mm: f64) -> (f64, f64) {
         for i in 0..=grid.ni {
             let p = grid.at(i, j);
             if i < grid.ni {
-                let l = super::geom::dist(p, grid.at(i + 1, j));
+                let l = crate::geom::p2::dist(p, grid.at(i + 1, j));
                 lo = lo.min(l);
                 hi = hi.max(l);
             }
             if j < grid.nj {
-                let l = super::geom::dist(p, grid.at(i, j + 1));
+                let l = crate::geom::p2::dist(p, grid.at(i, j + 1));
                 lo = lo.min(l);
                 hi = hi.max(l);
             }

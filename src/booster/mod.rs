@@ -12,7 +12,6 @@ pub mod demo;
 pub mod error;
 pub mod estimates;
 pub mod export;
-mod geom;
 pub mod guides;
 pub mod hex;
 pub mod isofix;

@@ -21,8 +21,8 @@ use serde::{Deserialize, Serialize};
 
 use super::bench::Bench;
 use super::estimates::BoosterSettings;
-use super::geom::{P2, add, foot, forward_dir_from_vertical, intersect, scale, sub};
 use super::spec::{BoosterSpec, BoosterType};
+use crate::geom::p2::{P2, add, foot, intersect, scale, sub};
 
 /// A right-handed orthonormal frame in the global frame (plain data).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -222,6 +222,13 @@ fn unit(v: P2) -> P2 {
 fn up_normal(v: P2) -> P2 {
     let n = [v[1], -v[0]];
     if n[1] >= 0.0 { n } else { scale(n, -1.0) }
+}
+
+/// Unit direction pointing forward (global -X) at `angle_deg` from the upward vertical:
+/// 90 deg is level, below 90 rises forward (DESIGN.md section 4 cushion-angle convention).
+fn forward_dir_from_vertical(angle_deg: f64) -> P2 {
+    let a = angle_deg.to_radians();
+    [-a.sin(), a.cos()]
 }
 
 #[cfg(test)]

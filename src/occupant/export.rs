@@ -4,10 +4,10 @@
 use super::landmarks::LandmarkId;
 use super::model::{OccupantModel, OccupantState};
 use super::position::{Placement, SeatGeometry};
-use super::shape::ShapeKind;
 use crate::export::keyword::{Deck, IdOffsets, TransformOp};
 use crate::export::svg::{Anchor, Style, Svg};
 use crate::export::vtk::{VtkError, VtkGrid};
+use crate::geom::ShapeKind;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 /// Latitude and longitude divisions of a tessellated shape.

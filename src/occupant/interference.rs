@@ -1,7 +1,7 @@
 //! Interference checks between contact shapes: pairwise within the occupant (self
 //! interpenetration, jointed neighbours excluded) — seat surfaces are in `surfaces.rs`.
 
-use crate::occupant::gjk;
+use crate::geom;
 use crate::occupant::model::{OccupantModel, OccupantState};
 use crate::occupant::segments::SegmentId;
 
@@ -43,7 +43,7 @@ pub fn self_clearance(model: &OccupantModel, state: &OccupantState) -> SelfClear
             if lb >= best.gap_mm {
                 continue;
             }
-            let g = gjk::gap(sa, sb);
+            let g = geom::gap(sa, sb);
             if g < best.gap_mm {
                 best = SelfClearance {
                     a: SegmentId::ALL[*i],

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::occupant::math::{Q, V3, quat, rotation_vector};
+use crate::geom::na::{Q, V3, quat, rotation_vector};
 
 /// The 12 joints; joint `k` connects segment `k + 1` (its child) to that segment's parent.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]

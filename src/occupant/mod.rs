@@ -18,18 +18,14 @@
 pub mod anthropometry;
 pub mod error;
 pub mod export;
-pub(crate) mod gjk;
 pub mod interference;
 pub mod joints;
 pub mod landmarks;
-pub(crate) mod math;
 pub mod model;
-pub(crate) mod p3;
 pub mod position;
 pub mod seat_samples;
 pub mod seeds;
 pub mod segments;
-pub mod shape;
 pub mod surfaces;
 
 pub use anthropometry::{
@@ -44,5 +40,4 @@ pub use position::{
 };
 pub use seeds::{Seed, catalog, seed};
 pub use segments::{Pose, Segment, SegmentId};
-pub use shape::{ContactShape, ShapeKind};
 pub use surfaces::{Surface, SurfaceId};

@@ -4,13 +4,13 @@
 use nalgebra::{Matrix3, Rotation3, SymmetricEigen, UnitQuaternion};
 use serde::{Deserialize, Serialize};
 
+use crate::geom::na::{Q, V3, arr3, quat, quat_arr, v3, z_onto};
+use crate::geom::{ContactShape, ShapeKind, WorldShape};
 use crate::occupant::anthropometry::{Anthropometry, JointParams, OccupantSettings};
 use crate::occupant::error::OccupantError;
 use crate::occupant::joints::{Joint, JointId, JointKind};
 use crate::occupant::landmarks::{Landmark, LandmarkId, LandmarkPoint};
-use crate::occupant::math::{Q, V3, arr3, forward_pitch, quat, quat_arr, v3, z_onto};
 use crate::occupant::segments::{Pose, Segment, SegmentId};
-use crate::occupant::shape::{ContactShape, ShapeKind, WorldShape};
 
 /// The whole occupant model as plain data: body list (index = `SegmentId as usize`), joints
 /// (joint `k` has child body `k + 1`), landmarks, and the reference seated posture.
@@ -524,6 +524,13 @@ impl OccupantModel {
         }
         out
     }
+}
+
+/// Unit direction in the sagittal plane (X aft, Z up) from a pitch angle: `pitch_deg` above
+/// the forward horizontal (-X); 0 points straight forward, 90 straight up.
+fn forward_pitch(pitch_deg: f64) -> V3 {
+    let p = pitch_deg.to_radians();
+    V3::new(-p.cos(), 0.0, p.sin())
 }
 
 #[cfg(test)]

@@ -23,15 +23,15 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::geom;
+use crate::geom::WorldShape;
+use crate::geom::na::{Q, V3, arr3, quat, quat_arr, rot_y_deg, v3};
 use crate::occupant::anthropometry::PositionSettings;
 use crate::occupant::error::PositionError;
-use crate::occupant::gjk;
 use crate::occupant::landmarks::LandmarkId;
-use crate::occupant::math::{Q, V3, arr3, quat, quat_arr, rot_y_deg, v3};
 use crate::occupant::model::{OccupantModel, OccupantState};
 use crate::occupant::seeds::Seed;
 use crate::occupant::segments::{Pose, SegmentId};
-use crate::occupant::shape::WorldShape;
 use crate::occupant::surfaces::{Prepared, Surface, SurfaceId, signed_distance_2d};
 
 /// A frame in the sagittal plane: origin (X, Z) and unit axis pointing up the seatback.
@@ -277,7 +277,7 @@ impl<'a> Ctx<'a> {
             if lb >= best {
                 break;
             }
-            best = best.min(gjk::gap(shape, slab));
+            best = best.min(geom::gap(shape, slab));
         }
         best
     }
@@ -653,7 +653,7 @@ fn finish(
             let g = surf
                 .slabs
                 .iter()
-                .map(|(slab, _)| gjk::gap(shape, slab))
+                .map(|(slab, _)| geom::gap(shape, slab))
                 .fold(f64::INFINITY, f64::min);
             gaps.push(ContactGap {
                 segment: SegmentId::ALL[*seg],

@@ -4,12 +4,12 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::geom::na::{quat_arr, rot_y_deg, v3};
 use crate::occupant::anthropometry::OccupantSettings;
 use crate::occupant::error::OccupantError;
 use crate::occupant::interference::self_clearance;
 use crate::occupant::joints::JointId;
 use crate::occupant::landmarks::LandmarkId;
-use crate::occupant::math::{quat_arr, rot_y_deg, v3};
 use crate::occupant::model::{OccupantModel, OccupantState};
 use crate::occupant::segments::Pose;
 

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::occupant::shape::ContactShape;
+use crate::geom::ContactShape;
 
 /// The 13 rigid segments, in body-list order (parents before children; the index of a
 /// segment in `OccupantModel::segments` is `id as usize`).

@@ -9,9 +9,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::geom::WorldShape;
+use crate::geom::p3::P3;
 use crate::occupant::error::PositionError;
-use crate::occupant::p3::P3;
-use crate::occupant::shape::WorldShape;
 
 /// A seat surface: sagittal polyline and lateral width.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -1,7 +1,9 @@
 //! Ellipsoid and capsule inertia formulas agree with a direct numerical integration of
 //! r^2 - x_k^2 over a fine grid of the solid (an independent computation).
 
-use dag::occupant::shape::{capsule, ellipsoid};
+use dag::geom::{
+    capsule_principal_inertia_kg_mm2, ellipsoid_principal_inertia_kg_mm2, ellipsoid_volume_mm3,
+};
 
 /// Integrate density * (r^2 - x_k^2) over the solid given by `inside`, in box [-l, l].
 fn integrate(inside: impl Fn(f64, f64, f64) -> bool, l: [f64; 3], mass: f64) -> [f64; 3] {
@@ -39,7 +41,7 @@ fn ellipsoid_inertia_matches_numerical_integration() {
         [a, b, c],
         m,
     );
-    let closed = ellipsoid::principal_inertia_kg_mm2([a, b, c], m);
+    let closed = ellipsoid_principal_inertia_kg_mm2([a, b, c], m);
     for k in 0..3 {
         assert!(
             (num[k] - closed[k]).abs() / closed[k] < 5e-3,
@@ -48,7 +50,7 @@ fn ellipsoid_inertia_matches_numerical_integration() {
             closed[k]
         );
     }
-    let v = ellipsoid::volume_mm3([a, b, c]);
+    let v = ellipsoid_volume_mm3([a, b, c]);
     assert!((v - 4.0 / 3.0 * std::f64::consts::PI * a * b * c).abs() < 1e-6);
 }
 
@@ -63,7 +65,7 @@ fn capsule_inertia_matches_numerical_integration() {
         [r, r, h + r],
         m,
     );
-    let closed = capsule::principal_inertia_kg_mm2(h, r, m);
+    let closed = capsule_principal_inertia_kg_mm2(h, r, m);
     for k in 0..3 {
         assert!(
             (num[k] - closed[k]).abs() / closed[k] < 5e-3,

@@ -1,13 +1,14 @@
-//! Contact/mass shapes of the occupant segments (ellipsoids and capsules) in segment frames,
-//! their closed-form mass properties and world-frame support mappings.
-
-pub mod capsule;
-pub mod ellipsoid;
+//! Convex shapes: ellipsoids and capsules posed in a body frame (their mass properties are
+//! in `mass_properties/`) and world-frame shapes with support mappings.
 
 use serde::{Deserialize, Serialize};
 
-use crate::occupant::math::{Q, V3, quat, v3};
-use crate::occupant::p3::{P3, add, dot, neg, norm2, scale};
+use super::mass_properties::{
+    capsule_principal_inertia_kg_mm2, capsule_volume_mm3, ellipsoid_principal_inertia_kg_mm2,
+    ellipsoid_volume_mm3,
+};
+use super::na::{Q, V3, quat, v3};
+use super::p3::{P3, add, dot, neg, norm2, scale};
 
 /// Kind and size of a contact shape (plain data).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -18,15 +19,15 @@ pub enum ShapeKind {
     Capsule { half_length_mm: f64, radius_mm: f64 },
 }
 
-/// A contact surface attached to a segment: kind, centre (mm) and orientation `[w,x,y,z]` of
-/// the shape's local axes, both in the segment frame.
+/// A contact surface attached to a body: kind, centre (mm) and orientation `[w,x,y,z]` of
+/// the shape's local axes, both in the body frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContactShape {
     /// Ellipsoid or capsule and its dimensions.
     pub kind: ShapeKind,
-    /// Shape centre in the segment frame (mm).
+    /// Shape centre in the body frame (mm).
     pub centre_mm: [f64; 3],
-    /// Orientation of the shape axes in the segment frame, unit quaternion `[w,x,y,z]`.
+    /// Orientation of the shape axes in the body frame, unit quaternion `[w,x,y,z]`.
     pub orientation_wxyz: [f64; 4],
 }
 
@@ -34,11 +35,11 @@ impl ContactShape {
     /// Solid volume (mm^3).
     pub fn volume_mm3(&self) -> f64 {
         match self.kind {
-            ShapeKind::Ellipsoid { semi_axes_mm } => ellipsoid::volume_mm3(semi_axes_mm),
+            ShapeKind::Ellipsoid { semi_axes_mm } => ellipsoid_volume_mm3(semi_axes_mm),
             ShapeKind::Capsule {
                 half_length_mm,
                 radius_mm,
-            } => capsule::volume_mm3(half_length_mm, radius_mm),
+            } => capsule_volume_mm3(half_length_mm, radius_mm),
         }
     }
 
@@ -46,17 +47,17 @@ impl ContactShape {
     pub fn principal_inertia_kg_mm2(&self, mass_kg: f64) -> [f64; 3] {
         match self.kind {
             ShapeKind::Ellipsoid { semi_axes_mm } => {
-                ellipsoid::principal_inertia_kg_mm2(semi_axes_mm, mass_kg)
+                ellipsoid_principal_inertia_kg_mm2(semi_axes_mm, mass_kg)
             }
             ShapeKind::Capsule {
                 half_length_mm,
                 radius_mm,
-            } => capsule::principal_inertia_kg_mm2(half_length_mm, radius_mm, mass_kg),
+            } => capsule_principal_inertia_kg_mm2(half_length_mm, radius_mm, mass_kg),
         }
     }
 
-    /// The shape placed in the world by its segment's pose (`seg_pos` mm, `seg_rot`).
-    pub(crate) fn placed(&self, seg_pos: &V3, seg_rot: &Q) -> WorldShape {
+    /// The shape placed in the world by its body's pose (`seg_pos` mm, `seg_rot`).
+    pub fn placed(&self, seg_pos: &V3, seg_rot: &Q) -> WorldShape {
         let c = seg_pos + seg_rot.transform_vector(&v3(self.centre_mm));
         let r = seg_rot * quat(self.orientation_wxyz);
         match self.kind {
@@ -73,9 +74,9 @@ impl ContactShape {
 }
 
 /// A convex shape in world coordinates, ready for distance queries (plain arrays: the
-/// support mapping is the hot loop of positioning).
+/// support mapping is the hot loop of distance queries).
 #[derive(Debug, Clone)]
-pub(crate) enum WorldShape {
+pub enum WorldShape {
     /// Centre, world directions of the local axes, semi-axes.
     Ellipsoid { centre: P3, axes: [P3; 3], semi: P3 },
     /// Core segment and radius.
@@ -86,7 +87,7 @@ pub(crate) enum WorldShape {
 
 impl WorldShape {
     /// Ellipsoid from nalgebra centre, rotation and semi-axes.
-    pub(crate) fn ellipsoid(centre: V3, rot: Q, semi: V3) -> Self {
+    pub fn ellipsoid(centre: V3, rot: Q, semi: V3) -> Self {
         let m = rot.to_rotation_matrix();
         let col = |k: usize| [m[(0, k)], m[(1, k)], m[(2, k)]];
         WorldShape::Ellipsoid {
@@ -97,7 +98,7 @@ impl WorldShape {
     }
 
     /// Capsule from its core segment ends and radius.
-    pub(crate) fn capsule(p0: V3, p1: V3, radius: f64) -> Self {
+    pub fn capsule(p0: V3, p1: V3, radius: f64) -> Self {
         WorldShape::Capsule {
             p0: [p0.x, p0.y, p0.z],
             p1: [p1.x, p1.y, p1.z],
@@ -107,7 +108,7 @@ impl WorldShape {
 
     /// Support point of the shape's core (capsule: its segment) along `dir`.
     #[inline]
-    pub(crate) fn core_support(&self, dir: P3) -> P3 {
+    pub fn core_support(&self, dir: P3) -> P3 {
         match self {
             WorldShape::Ellipsoid { centre, axes, semi } => {
                 let sd = [
@@ -148,7 +149,7 @@ impl WorldShape {
     }
 
     /// Radius swept around the core (capsule radius, else 0).
-    pub(crate) fn radius(&self) -> f64 {
+    pub fn radius(&self) -> f64 {
         match self {
             WorldShape::Capsule { radius, .. } => *radius,
             _ => 0.0,
@@ -156,7 +157,7 @@ impl WorldShape {
     }
 
     /// Axis-aligned bounding box `(min, max)`.
-    pub(crate) fn aabb(&self) -> (P3, P3) {
+    pub fn aabb(&self) -> (P3, P3) {
         let mut lo = [0.0; 3];
         let mut hi = [0.0; 3];
         for k in 0..3 {

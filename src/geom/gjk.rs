@@ -2,14 +2,14 @@
 //!
 //! The closest point of the current simplex is found by enumerating its sub-simplices (at most
 //! 15 for a tetrahedron) and keeping the affine minimiser with positive barycentric weights and
-//! the least norm: simple and robust for the few thousand queries positioning needs.
+//! the least norm: simple and robust for a few thousand queries per call.
 
-use crate::occupant::p3::{P3, add, dot, neg, norm2, scale, sub};
-use crate::occupant::shape::WorldShape;
+use super::p3::{P3, add, dot, neg, norm2, scale, sub};
+use super::shape::WorldShape;
 
 /// Signed gap (mm) between two world shapes: the exact distance when they are apart; when they
 /// overlap, `-(depth)` if the cores are still apart (capsule pairs), else `-UNKNOWN_DEPTH_MM`.
-pub(crate) fn gap(a: &WorldShape, b: &WorldShape) -> f64 {
+pub fn gap(a: &WorldShape, b: &WorldShape) -> f64 {
     let rsum = a.radius() + b.radius();
     match core_distance(a, b) {
         Some(d) => d - rsum,
@@ -19,7 +19,7 @@ pub(crate) fn gap(a: &WorldShape, b: &WorldShape) -> f64 {
 
 /// Value reported as penetration depth (mm) when the cores intersect and the depth is not
 /// computed: small, so only its sign is meaningful.
-pub(crate) const UNKNOWN_DEPTH_MM: f64 = 1e-3;
+pub const UNKNOWN_DEPTH_MM: f64 = 1e-3;
 
 /// Distance between the cores, or `None` if the cores intersect.
 fn core_distance(a: &WorldShape, b: &WorldShape) -> Option<f64> {
@@ -141,7 +141,7 @@ fn affine_min(points: &[P3], idx: &[usize]) -> Option<P3> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::occupant::math::{Q, V3};
+    use crate::geom::na::{Q, V3};
 
     fn sphere(c: [f64; 3], r: f64) -> WorldShape {
         WorldShape::ellipsoid(V3::new(c[0], c[1], c[2]), Q::identity(), V3::new(r, r, r))

@@ -6,38 +6,38 @@
 use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};
 
 /// 3-vector in mm (or unitless direction).
-pub(crate) type V3 = Vector3<f64>;
+pub type V3 = Vector3<f64>;
 /// Unit quaternion (rotation).
-pub(crate) type Q = UnitQuaternion<f64>;
+pub type Q = UnitQuaternion<f64>;
 
 /// Array `[x, y, z]` to vector.
-pub(crate) fn v3(a: [f64; 3]) -> V3 {
+pub fn v3(a: [f64; 3]) -> V3 {
     V3::new(a[0], a[1], a[2])
 }
 
 /// Vector to array `[x, y, z]`.
-pub(crate) fn arr3(v: &V3) -> [f64; 3] {
+pub fn arr3(v: &V3) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
 
 /// Array `[w, x, y, z]` to unit quaternion (normalised).
-pub(crate) fn quat(a: [f64; 4]) -> Q {
+pub fn quat(a: [f64; 4]) -> Q {
     UnitQuaternion::from_quaternion(Quaternion::new(a[0], a[1], a[2], a[3]))
 }
 
 /// Unit quaternion to canonical `[w, x, y, z]` (w >= 0).
-pub(crate) fn quat_arr(q: &Q) -> [f64; 4] {
+pub fn quat_arr(q: &Q) -> [f64; 4] {
     let s = if q.w < 0.0 { -1.0 } else { 1.0 };
     [s * q.w, s * q.i, s * q.j, s * q.k]
 }
 
 /// Rotation about the global/local +Y axis by `deg` degrees (positive tips +Z toward +X).
-pub(crate) fn rot_y_deg(deg: f64) -> Q {
+pub fn rot_y_deg(deg: f64) -> Q {
     UnitQuaternion::from_axis_angle(&Vector3::y_axis(), deg.to_radians())
 }
 
 /// Rotation taking the local +Z axis onto `dir` (any non-zero direction).
-pub(crate) fn z_onto(dir: &V3) -> Q {
+pub fn z_onto(dir: &V3) -> Q {
     let d = dir.normalize();
     UnitQuaternion::rotation_between(&Vector3::z(), &d).unwrap_or_else(|| {
         // antiparallel: half turn about X
@@ -46,16 +46,9 @@ pub(crate) fn z_onto(dir: &V3) -> Q {
 }
 
 /// Rotation vector (axis * angle, rad) of `q`, angle in [0, pi].
-pub(crate) fn rotation_vector(q: &Q) -> V3 {
+pub fn rotation_vector(q: &Q) -> V3 {
     let c = quat(quat_arr(q));
     c.scaled_axis()
-}
-
-/// Unit direction in the sagittal plane (X aft, Z up) from a pitch angle: `pitch_deg` above
-/// the forward horizontal (-X); 0 points straight forward, 90 straight up.
-pub(crate) fn forward_pitch(pitch_deg: f64) -> V3 {
-    let p = pitch_deg.to_radians();
-    V3::new(-p.cos(), 0.0, p.sin())
 }
 
 #[cfg(test)]
