@@ -10,24 +10,11 @@ use crate::engine::Params;
 use crate::engine::stage::{
     InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
 };
-use crate::study::Design;
 
 /// Artifact type of the bench.
 pub const BENCH: &str = "bench";
 /// Artifact type of a booster verdict.
 pub const BOOSTER: &str = "booster";
-
-/// The booster's spec from a sampled design: the same field names (fields.md), so the map
-/// is by name; the restraint/occupant fields stay behind.
-pub fn spec_of(d: &Design) -> Result<BoosterSpec, String> {
-    let mut v = serde_json::to_value(d).map_err(|e| e.to_string())?;
-    if let Some(m) = v.as_object_mut() {
-        for k in ["index", "lap_anchor", "posture"] {
-            m.remove(k);
-        }
-    }
-    serde_json::from_value(v).map_err(|e| format!("design {} -> booster spec: {e}", d.index))
-}
 
 /// The shared FMVSS 213 bench (Appendix C); params = `BenchSettings` overrides.
 pub struct BenchStage;

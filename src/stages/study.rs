@@ -166,11 +166,11 @@ impl Stage for Sample {
 }
 
 /// The design table as CSV (RFC 4180 quoting), one row per design, columns named as the
-/// `Design` fields.
+/// fields of the flat design record (`Design::to_flat`).
 pub fn designs_csv(designs: &[Design]) -> Result<String, String> {
     let rows: Vec<serde_json::Value> = designs
         .iter()
-        .map(|d| serde_json::to_value(d).unwrap_or_default())
+        .map(|d| serde_json::Value::Object(d.to_flat()))
         .collect();
     let Some(serde_json::Value::Object(first)) = rows.first() else {
         return Ok(String::new());
@@ -190,7 +190,8 @@ pub fn designs_csv(designs: &[Design]) -> Result<String, String> {
     Ok(w.finish())
 }
 
-/// Fields of [`Design`] a graph file may override per design (all but `index`).
+/// Fields of the flat design record (`Design::to_flat`) a graph file may override per design
+/// (all but `index`).
 const DESIGN_FIELDS: &[&str] = &[
     "booster_type",
     "seatback_depth_bight_mm",
@@ -223,17 +224,17 @@ impl DesignStage {
         if params.0.is_empty() {
             return Ok(design.clone());
         }
-        let mut v = serde_json::to_value(design).map_err(|e| e.to_string())?;
+        let mut v = design.to_flat();
         for (k, pv) in &params.0 {
             if k == "index" {
                 return Err("`index` comes from the sample and cannot be overridden".into());
             }
-            if v.get(k).is_none() {
+            let Some(slot) = v.get_mut(k) else {
                 return Err(format!("unknown design field `{k}`"));
-            }
-            v[k] = pv.to_json();
+            };
+            *slot = pv.to_json();
         }
-        serde_json::from_value(v).map_err(|e| e.to_string())
+        Design::from_flat(v).map_err(|e| e.to_string())
     }
 }
 
@@ -276,8 +277,7 @@ impl Stage for DesignStage {
         let d: Design = input(inputs, "sample")?;
         let d = Self::apply(&d, params).map_err(StageError::msg)?;
         // The booster sees only its spec, so a posture or anchor change leaves it fresh.
-        let spec = super::booster::spec_of(&d).map_err(StageError::msg)?;
-        Ok(Outputs::new(vec![output(&d), output(&spec)]))
+        Ok(Outputs::new(vec![output(&d), output(&d.booster)]))
     }
     fn show(&self, name: &str, payload: &[u8]) -> serde_json::Value {
         if name == "spec" {
@@ -301,10 +301,8 @@ mod tests {
             &[],
         )
         .expect("sample");
-        let v = serde_json::to_value(&ds[0]).unwrap();
+        let v = ds[0].to_flat();
         let mut fields: Vec<&str> = v
-            .as_object()
-            .unwrap()
             .keys()
             .map(|k| k.as_str())
             .filter(|k| *k != "index")

@@ -65,7 +65,7 @@ pub fn rows(
         .map(|((d, b), p)| {
             let mut row = Row {
                 design: d.index,
-                booster_type: name(&d.booster_type),
+                booster_type: name(&d.booster.booster_type),
                 lap_anchor: name(&d.lap_anchor),
                 posture: name(&d.posture),
                 booster: "built".into(),

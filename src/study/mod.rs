@@ -27,10 +27,7 @@ pub use estimates::{
     AngledWindow, LinearFit, PositionWindow, RuleSettings, ShoulderWindow, WideWindow,
 };
 pub use lhs::{latin_hypercube, random_lhs};
-pub use params::{
-    BoosterType, Design, Interval, LapAnchor, LapGuide, ParamSpace, Posture, ShoulderGuide,
-    Stiffness, table_ii,
-};
+pub use params::{Design, Interval, LapAnchor, ParamSpace, Posture, table_ii};
 pub use phi_p::{Metric, distance, min_distance, phi_p};
 pub use rules::{Realizer, WideRegion, realize, wide_angle_range, wide_region};
 pub use sampler::{SamplerSettings, resample, sample};

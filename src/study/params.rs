@@ -1,62 +1,13 @@
 //! The study parameter space (paper Table II plus the restraint/occupant variables) and the
 //! realised `Design` record; field names follow the agreed list (`briefs/fields.md`).
+//!
+//! The booster parameters have one vocabulary, the booster module's: a `Design` embeds a
+//! [`BoosterSpec`] and the space's level lists use its enums.
 
 use serde::{Deserialize, Serialize};
 
 use super::error::StudyError;
-
-/// Parameter 1: booster type (Table II: full, backless).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum BoosterType {
-    /// High-back booster with a seatback.
-    Full,
-    /// Backless booster (seatback depths are 0).
-    Backless,
-}
-
-/// Parameter 11: cushion stiffness (Table II: low, high).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Stiffness {
-    /// Low-density foam, tuned to an inflatable booster (paper, "Simplified Booster Generation").
-    Low,
-    /// Stiff booster tuned to the PIPER booster.
-    High,
-}
-
-/// Parameter 14: lap belt guide type (Table II; Fig. 6).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum LapGuide {
-    /// Open wide structure; the belt moves inside it.
-    Wide,
-    /// Narrower open structure.
-    Narrow,
-    /// Closed slipring fixed to the booster (no angle).
-    Fixed,
-    /// Closed slipring on a flexible attachment (no angle).
-    Flexible,
-}
-
-impl LapGuide {
-    /// True for the closed slipring guides (fixed, flexible), which carry no angle (Appendix B).
-    pub fn is_slipring(self) -> bool {
-        matches!(self, LapGuide::Fixed | LapGuide::Flexible)
-    }
-}
-
-/// Parameter 18: shoulder belt guide type (Table II; Fig. 5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ShoulderGuide {
-    /// Guide fixed to the booster seatback (full boosters).
-    Fixed,
-    /// Flexible guide placed over the shoulder (backless boosters).
-    Flexible,
-    /// No shoulder belt guide.
-    Free,
-}
+use crate::booster::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide, Stiffness};
 
 /// Lap belt anchor location, IIHS booster protocol forward/aft positions (paper, Methods).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
@@ -93,59 +44,69 @@ impl Posture {
 }
 
 /// One realised booster/restraint/occupant design: every Table II parameter except mass
-/// (the booster module computes it), plus lap anchor and posture. Plain data, cacheable.
+/// (the booster module computes it) as the booster's [`BoosterSpec`], plus lap anchor and
+/// posture. Plain data, cacheable.
+///
+/// Realised designs obey the Appendix B rules on top of the spec's own validity: the lap
+/// guide angle is 0.0 for slipring guides (fixed, flexible); a full booster's shoulder guide
+/// is fixed; a backless booster's shoulder guide position is 0.0 (not applicable, its
+/// flexible guide sits directly over the shoulder). `shoulder_guide_y_mm` is the lateral
+/// offset of each guide from the centreline (the seatback width is twice it; paper Methods:
+/// "the width of the seatback was determined by the distance between the shoulder belt
+/// guides"), read as an offset, not a spacing: a 100.7 mm spacing would put both guides on
+/// the neck of a 6-year-old.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Design {
     /// Position of the design in the study sample (0-based).
     pub index: u32,
-    /// 1: booster type.
-    pub booster_type: BoosterType,
-    /// 2: seatback depth at bight, mm (0 for backless).
-    pub seatback_depth_bight_mm: f64,
-    /// 3: total cushion length, mm.
-    pub total_cushion_length_mm: f64,
-    /// 4: cushion angle 1, deg from the upward vertical (DESIGN.md 4, Fig. 7 reading).
-    pub cushion_angle_1_deg: f64,
-    /// 5: cushion depth at bight, mm.
-    pub cushion_depth_bight_mm: f64,
-    /// 6: cushion breadth = distance between the lap belt guides, mm.
-    pub cushion_breadth_mm: f64,
-    /// 7: seatback depth 300 mm above the bight, mm (0 for backless).
-    pub seatback_depth_300_mm: f64,
-    /// 8: cushion segment 1 length, mm.
-    pub cushion_length_1_mm: f64,
-    /// 9: cushion segment 2 length = total - length 1, mm (Appendix B).
-    pub cushion_length_2_mm: f64,
-    /// 10: cushion angle 2, deg from the upward vertical.
-    pub cushion_angle_2_deg: f64,
-    /// 11: cushion stiffness.
-    pub cushion_stiffness: Stiffness,
-    /// 12: ISOFIX attachment (true = fixed).
-    pub isofix: bool,
-    /// 14: lap belt guide type.
-    pub lap_guide_type: LapGuide,
-    /// 15: lap guide angle, deg, seatpan frame; 0.0 for slipring guides (fixed, flexible),
-    /// which have no angle (Appendix B).
-    pub lap_guide_angle_deg: f64,
-    /// 16: lap guide anterior/posterior position, mm, seatpan frame (x along cushion segment 1).
-    pub lap_guide_x_mm: f64,
-    /// 17: lap guide superior/inferior position, mm, seatpan frame.
-    pub lap_guide_z_mm: f64,
-    /// 18: shoulder guide type (full: fixed; backless: flexible or free).
-    pub shoulder_guide_type: ShoulderGuide,
-    /// 19: shoulder guide anterior/posterior position, mm, seatback frame; 0.0 for backless
-    /// (not applicable, Appendix B: a backless flexible guide sits directly over the shoulder).
-    pub shoulder_guide_x_mm: f64,
-    /// 20: shoulder guide lateral/medial position, mm, seatback frame: the lateral offset of
-    /// each guide from the centreline (the booster's seatback width is twice it; paper
-    /// Methods: "the width of the seatback was determined by the distance between the
-    /// shoulder belt guides"). Read as an offset, not a spacing: a 100.7 mm spacing would put
-    /// both guides on the neck of a 6-year-old; 0.0 for backless.
-    pub shoulder_guide_y_mm: f64,
+    /// Table II parameters 1-12 and 14-20.
+    pub booster: BoosterSpec,
     /// Lap belt anchor location.
     pub lap_anchor: LapAnchor,
     /// Occupant posture.
     pub posture: Posture,
+}
+
+/// The fields of a [`Design`] that are not booster parameters; in the flat record every
+/// other field is one of the [`BoosterSpec`]'s.
+const OWN_FIELDS: [&str; 3] = ["index", "lap_anchor", "posture"];
+
+impl Design {
+    /// The design as one flat record, the booster's fields inline next to `index`,
+    /// `lap_anchor` and `posture`: the columns of the design table and the names a graph
+    /// file overrides per design.
+    pub fn to_flat(&self) -> serde_json::Map<String, serde_json::Value> {
+        let mut flat = serde_json::Map::new();
+        let Ok(serde_json::Value::Object(m)) = serde_json::to_value(self) else {
+            return flat; // unreachable: a Design serialises to an object
+        };
+        for (k, v) in m {
+            match v {
+                serde_json::Value::Object(booster) if k == "booster" => flat.extend(booster),
+                v => {
+                    flat.insert(k, v);
+                }
+            }
+        }
+        flat
+    }
+
+    /// The inverse of [`Design::to_flat`]; an unknown or missing field is an error naming it.
+    pub fn from_flat(
+        flat: serde_json::Map<String, serde_json::Value>,
+    ) -> Result<Design, serde_json::Error> {
+        let mut top = serde_json::Map::new();
+        let mut booster = serde_json::Map::new();
+        for (k, v) in flat {
+            if OWN_FIELDS.contains(&k.as_str()) {
+                top.insert(k, v);
+            } else {
+                booster.insert(k, v);
+            }
+        }
+        top.insert("booster".into(), serde_json::Value::Object(booster));
+        serde_json::from_value(serde_json::Value::Object(top))
+    }
 }
 
 /// A closed interval `[min, max]` in the unit of the field it bounds; `min == max` pins it.

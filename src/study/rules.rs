@@ -8,8 +8,9 @@
 
 use super::error::StudyError;
 use super::estimates::{LinearFit, RuleSettings, WideWindow};
-use super::params::{BoosterType, Design, Interval, LapGuide, ParamSpace, ShoulderGuide};
+use super::params::{Design, Interval, ParamSpace};
 use super::unit::{ActiveMask, ContinuousCoord as C, LevelCoord as L, UnitPoint, check_point};
+use crate::booster::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide};
 
 /// The three regions of the wide lap guide window (Appendix B, Fig. A3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -482,25 +483,27 @@ impl Realizer {
 
         Ok(Design {
             index,
-            booster_type,
-            seatback_depth_bight_mm: sb,
-            total_cushion_length_mm: total,
-            cushion_angle_1_deg: angle_1,
-            cushion_depth_bight_mm: cushion_depth,
-            cushion_breadth_mm: s.cushion_breadth_mm.lerp(u(C::CushionBreadth)),
-            seatback_depth_300_mm: sb300,
-            cushion_length_1_mm: l1,
-            cushion_length_2_mm: length_2,
-            cushion_angle_2_deg: angle_2,
-            cushion_stiffness: s.cushion_stiffness[lv(L::CushionStiffness)],
-            isofix: s.isofix[lv(L::Isofix)],
-            lap_guide_type,
-            lap_guide_angle_deg: lap_angle,
-            lap_guide_x_mm: lap_x,
-            lap_guide_z_mm: lap_z,
-            shoulder_guide_type,
-            shoulder_guide_x_mm: sx,
-            shoulder_guide_y_mm: sy,
+            booster: BoosterSpec {
+                booster_type,
+                seatback_depth_bight_mm: sb,
+                total_cushion_length_mm: total,
+                cushion_angle_1_deg: angle_1,
+                cushion_depth_bight_mm: cushion_depth,
+                cushion_breadth_mm: s.cushion_breadth_mm.lerp(u(C::CushionBreadth)),
+                seatback_depth_300_mm: sb300,
+                cushion_length_1_mm: l1,
+                cushion_length_2_mm: length_2,
+                cushion_angle_2_deg: angle_2,
+                cushion_stiffness: s.cushion_stiffness[lv(L::CushionStiffness)],
+                isofix: s.isofix[lv(L::Isofix)],
+                lap_guide_type,
+                lap_guide_angle_deg: lap_angle,
+                lap_guide_x_mm: lap_x,
+                lap_guide_z_mm: lap_z,
+                shoulder_guide_type,
+                shoulder_guide_x_mm: sx,
+                shoulder_guide_y_mm: sy,
+            },
             lap_anchor: s.lap_anchor[lv(L::LapAnchor)],
             posture: s.posture[lv(L::Posture)],
         })
@@ -545,11 +548,11 @@ mod tests {
             &point(1.0, [0; 7]),
         )
         .unwrap();
-        assert!((d.seatback_depth_bight_mm - 197.0).abs() < 1e-9);
-        assert!((d.seatback_depth_300_mm - 141.3).abs() < 1e-9);
-        assert!((d.cushion_length_1_mm - 288.2).abs() < 1e-9);
-        assert!((d.cushion_length_2_mm - (405.7 - 288.2)).abs() < 1e-9);
-        assert_eq!(d.shoulder_guide_type, ShoulderGuide::Fixed);
+        assert!((d.booster.seatback_depth_bight_mm - 197.0).abs() < 1e-9);
+        assert!((d.booster.seatback_depth_300_mm - 141.3).abs() < 1e-9);
+        assert!((d.booster.cushion_length_1_mm - 288.2).abs() < 1e-9);
+        assert!((d.booster.cushion_length_2_mm - (405.7 - 288.2)).abs() < 1e-9);
+        assert_eq!(d.booster.shoulder_guide_type, ShoulderGuide::Fixed);
     }
 
     #[test]
@@ -561,7 +564,10 @@ mod tests {
         let r = Realizer::new(&space, &RuleSettings::default()).unwrap();
         for u in [0.0, 0.5, 1.0] {
             let d = r.realize(0, &point(u, [0; 7])).unwrap();
-            assert!(d.cushion_length_2_mm >= 105.0 - 1e-9 && d.cushion_length_2_mm <= 110.0 + 1e-9);
+            assert!(
+                d.booster.cushion_length_2_mm >= 105.0 - 1e-9
+                    && d.booster.cushion_length_2_mm <= 110.0 + 1e-9
+            );
         }
     }
 

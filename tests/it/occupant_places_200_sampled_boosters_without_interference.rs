@@ -10,7 +10,6 @@ use dag::occupant::position::Step;
 use dag::occupant::seeds::catalog;
 use dag::occupant::surfaces::SurfaceId;
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, position};
-use dag::stages::booster::spec_of;
 use dag::stages::occupant::seat_geometry;
 use dag::study::{ParamSpace, RuleSettings, SamplerSettings, sample_designs};
 
@@ -37,8 +36,7 @@ fn two_hundred_sampled_designs_are_placed_cleanly() {
     let (mut placed, mut booster_rejected, mut position_rejected) = (0, 0, Vec::new());
     let (mut rotated, mut raised_for_legs) = (0, 0);
     for d in &designs {
-        let spec = spec_of(d).unwrap();
-        let booster = match build(&spec, &bench, &BoosterSettings::default()) {
+        let booster = match build(&d.booster, &bench, &BoosterSettings::default()) {
             Ok(b) => b,
             Err(BoosterError::Rejected(_)) => {
                 booster_rejected += 1;

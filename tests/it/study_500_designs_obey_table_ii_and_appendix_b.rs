@@ -1,9 +1,9 @@
 //! Every value of a 500-design sample lies inside its Table II range, and every Appendix B
 //! dependency rule holds, each checked explicitly against numbers written out here.
 
+use dag::booster::{BoosterType, LapGuide, ShoulderGuide};
 use dag::study::{
-    BoosterType, Design, LapGuide, ParamSpace, RuleSettings, SamplerSettings, ShoulderGuide,
-    WideRegion, sample_designs, wide_region,
+    Design, ParamSpace, RuleSettings, SamplerSettings, WideRegion, sample_designs, wide_region,
 };
 
 const EPS: f64 = 1e-9;
@@ -43,131 +43,216 @@ fn sample_of_500_obeys_table_ii_and_every_dependency_rule() {
     let all = designs();
     for (i, d) in all.iter().enumerate() {
         assert_eq!(d.index as usize, i);
-        let full = d.booster_type == BoosterType::Full;
+        let full = d.booster.booster_type == BoosterType::Full;
         // Table II ranges of the independent and always-applicable parameters.
         inside(
             "total_cushion_length_mm",
-            d.total_cushion_length_mm,
+            d.booster.total_cushion_length_mm,
             207.9,
             405.7,
         );
-        inside("cushion_angle_1_deg", d.cushion_angle_1_deg, 55.8, 84.6);
+        inside(
+            "cushion_angle_1_deg",
+            d.booster.cushion_angle_1_deg,
+            55.8,
+            84.6,
+        );
         inside(
             "cushion_depth_bight_mm",
-            d.cushion_depth_bight_mm,
+            d.booster.cushion_depth_bight_mm,
             31.6,
             142.8,
         );
-        inside("cushion_breadth_mm", d.cushion_breadth_mm, 293.2, 447.9);
-        inside("cushion_length_1_mm", d.cushion_length_1_mm, 107.1, 288.2);
-        inside("cushion_length_2_mm", d.cushion_length_2_mm, 34.3, 210.0);
-        inside("cushion_angle_2_deg", d.cushion_angle_2_deg, 54.7, 105.2);
-        inside("lap_guide_angle_deg", d.lap_guide_angle_deg, -8.7, 100.6);
-        inside("lap_guide_x_mm", d.lap_guide_x_mm, 20.6, 206.4);
-        inside("lap_guide_z_mm", d.lap_guide_z_mm, -3.9, 87.2);
+        inside(
+            "cushion_breadth_mm",
+            d.booster.cushion_breadth_mm,
+            293.2,
+            447.9,
+        );
+        inside(
+            "cushion_length_1_mm",
+            d.booster.cushion_length_1_mm,
+            107.1,
+            288.2,
+        );
+        inside(
+            "cushion_length_2_mm",
+            d.booster.cushion_length_2_mm,
+            34.3,
+            210.0,
+        );
+        inside(
+            "cushion_angle_2_deg",
+            d.booster.cushion_angle_2_deg,
+            54.7,
+            105.2,
+        );
+        inside(
+            "lap_guide_angle_deg",
+            d.booster.lap_guide_angle_deg,
+            -8.7,
+            100.6,
+        );
+        inside("lap_guide_x_mm", d.booster.lap_guide_x_mm, 20.6, 206.4);
+        inside("lap_guide_z_mm", d.booster.lap_guide_z_mm, -3.9, 87.2);
 
         // Rule: cushion length 1 on the A6 line of total length; length 2 = total - length 1.
-        let l1 = line(d.total_cushion_length_mm, 207.9, 405.7, 107.1, 288.2);
+        let l1 = line(
+            d.booster.total_cushion_length_mm,
+            207.9,
+            405.7,
+            107.1,
+            288.2,
+        );
         assert!(
-            (d.cushion_length_1_mm - l1).abs() < EPS,
+            (d.booster.cushion_length_1_mm - l1).abs() < EPS,
             "design {i}: length 1 off its line"
         );
         assert!(
-            (d.cushion_length_2_mm - (d.total_cushion_length_mm - d.cushion_length_1_mm)).abs()
+            (d.booster.cushion_length_2_mm
+                - (d.booster.total_cushion_length_mm - d.booster.cushion_length_1_mm))
+                .abs()
                 < EPS,
             "design {i}: length 2 != total - length 1"
         );
         // Rule: cushion angle 2 on the A7 line of angle 1.
-        let a2 = line(d.cushion_angle_1_deg, 55.8, 84.6, 54.7, 105.2);
+        let a2 = line(d.booster.cushion_angle_1_deg, 55.8, 84.6, 54.7, 105.2);
         assert!(
-            (d.cushion_angle_2_deg - a2).abs() < EPS,
+            (d.booster.cushion_angle_2_deg - a2).abs() < EPS,
             "design {i}: angle 2 off its line"
         );
 
         if full {
             inside(
                 "seatback_depth_bight_mm",
-                d.seatback_depth_bight_mm,
+                d.booster.seatback_depth_bight_mm,
                 26.4,
                 197.0,
             );
             inside(
                 "seatback_depth_300_mm",
-                d.seatback_depth_300_mm,
+                d.booster.seatback_depth_300_mm,
                 48.2,
                 141.3,
             );
-            inside("shoulder_guide_x_mm", d.shoulder_guide_x_mm, -71.0, 74.2);
-            inside("shoulder_guide_y_mm", d.shoulder_guide_y_mm, 100.7, 264.0);
+            inside(
+                "shoulder_guide_x_mm",
+                d.booster.shoulder_guide_x_mm,
+                -71.0,
+                74.2,
+            );
+            inside(
+                "shoulder_guide_y_mm",
+                d.booster.shoulder_guide_y_mm,
+                100.7,
+                264.0,
+            );
             // Rule: depth at 300 mm on the A5 line of depth at bight.
-            let sb300 = line(d.seatback_depth_bight_mm, 26.4, 197.0, 48.2, 141.3);
+            let sb300 = line(d.booster.seatback_depth_bight_mm, 26.4, 197.0, 48.2, 141.3);
             assert!(
-                (d.seatback_depth_300_mm - sb300).abs() < EPS,
+                (d.booster.seatback_depth_300_mm - sb300).abs() < EPS,
                 "design {i}: sb300 off its line"
             );
             // Rule: cushion depth within the A2 prediction band (+/- 30 mm) of its line.
-            let cd = line(d.seatback_depth_bight_mm, 26.4, 197.0, 31.6, 142.8);
+            let cd = line(d.booster.seatback_depth_bight_mm, 26.4, 197.0, 31.6, 142.8);
             assert!(
-                (d.cushion_depth_bight_mm - cd).abs() <= 30.0 + EPS,
+                (d.booster.cushion_depth_bight_mm - cd).abs() <= 30.0 + EPS,
                 "design {i}: cushion depth outside the A2 band"
             );
             // Rule: full boosters have a fixed shoulder guide inside the window.
-            assert_eq!(d.shoulder_guide_type, ShoulderGuide::Fixed, "design {i}");
-            assert!(rules.shoulder_full.x_mm.contains(d.shoulder_guide_x_mm));
-            assert!(rules.shoulder_full.y_mm.contains(d.shoulder_guide_y_mm));
+            assert_eq!(
+                d.booster.shoulder_guide_type,
+                ShoulderGuide::Fixed,
+                "design {i}"
+            );
+            assert!(
+                rules
+                    .shoulder_full
+                    .x_mm
+                    .contains(d.booster.shoulder_guide_x_mm)
+            );
+            assert!(
+                rules
+                    .shoulder_full
+                    .y_mm
+                    .contains(d.booster.shoulder_guide_y_mm)
+            );
         } else {
             // Rule: backless => seatback depths 0, shoulder guide flexible or free, no position.
-            assert_eq!(d.seatback_depth_bight_mm, 0.0, "design {i}");
-            assert_eq!(d.seatback_depth_300_mm, 0.0, "design {i}");
+            assert_eq!(d.booster.seatback_depth_bight_mm, 0.0, "design {i}");
+            assert_eq!(d.booster.seatback_depth_300_mm, 0.0, "design {i}");
             assert!(
                 matches!(
-                    d.shoulder_guide_type,
+                    d.booster.shoulder_guide_type,
                     ShoulderGuide::Flexible | ShoulderGuide::Free
                 ),
                 "design {i}: backless with {:?}",
-                d.shoulder_guide_type
+                d.booster.shoulder_guide_type
             );
-            assert_eq!((d.shoulder_guide_x_mm, d.shoulder_guide_y_mm), (0.0, 0.0));
+            assert_eq!(
+                (d.booster.shoulder_guide_x_mm, d.booster.shoulder_guide_y_mm),
+                (0.0, 0.0)
+            );
             // Rule: backless cushion depth sampled independently in its own range.
             assert!(
                 rules
                     .cushion_depth_backless_mm
-                    .contains(d.cushion_depth_bight_mm)
+                    .contains(d.booster.cushion_depth_bight_mm)
             );
         }
 
         // Rule: lap guide inside its type's window; angle per region; sliprings no angle.
-        match d.lap_guide_type {
+        match d.booster.lap_guide_type {
             LapGuide::Wide => {
                 let w = &rules.lap_wide;
-                assert!(w.x_mm.contains(d.lap_guide_x_mm) && w.z_mm.contains(d.lap_guide_z_mm));
-                let (lo, hi) = match wide_region(w, d.lap_guide_x_mm, d.lap_guide_z_mm) {
-                    // Aft guides more vertical, forward-low more horizontal (Appendix B).
-                    WideRegion::Aft => {
-                        assert!(d.lap_guide_x_mm <= 100.0);
-                        (40.0, 100.6)
-                    }
-                    WideRegion::ForwardLow => {
-                        assert!(d.lap_guide_x_mm > 100.0 && d.lap_guide_z_mm <= 40.0);
-                        (-8.7, 50.0)
-                    }
-                    WideRegion::ForwardHigh => {
-                        assert!(d.lap_guide_x_mm > 100.0 && d.lap_guide_z_mm > 40.0);
-                        (10.0, 80.0)
-                    }
-                };
-                inside("wide lap guide angle", d.lap_guide_angle_deg, lo, hi);
+                assert!(
+                    w.x_mm.contains(d.booster.lap_guide_x_mm)
+                        && w.z_mm.contains(d.booster.lap_guide_z_mm)
+                );
+                let (lo, hi) =
+                    match wide_region(w, d.booster.lap_guide_x_mm, d.booster.lap_guide_z_mm) {
+                        // Aft guides more vertical, forward-low more horizontal (Appendix B).
+                        WideRegion::Aft => {
+                            assert!(d.booster.lap_guide_x_mm <= 100.0);
+                            (40.0, 100.6)
+                        }
+                        WideRegion::ForwardLow => {
+                            assert!(
+                                d.booster.lap_guide_x_mm > 100.0
+                                    && d.booster.lap_guide_z_mm <= 40.0
+                            );
+                            (-8.7, 50.0)
+                        }
+                        WideRegion::ForwardHigh => {
+                            assert!(
+                                d.booster.lap_guide_x_mm > 100.0 && d.booster.lap_guide_z_mm > 40.0
+                            );
+                            (10.0, 80.0)
+                        }
+                    };
+                inside(
+                    "wide lap guide angle",
+                    d.booster.lap_guide_angle_deg,
+                    lo,
+                    hi,
+                );
             }
             LapGuide::Narrow => {
                 let w = &rules.lap_narrow;
-                assert!(w.x_mm.contains(d.lap_guide_x_mm) && w.z_mm.contains(d.lap_guide_z_mm));
-                assert!(w.angle_deg.contains(d.lap_guide_angle_deg));
+                assert!(
+                    w.x_mm.contains(d.booster.lap_guide_x_mm)
+                        && w.z_mm.contains(d.booster.lap_guide_z_mm)
+                );
+                assert!(w.angle_deg.contains(d.booster.lap_guide_angle_deg));
             }
             LapGuide::Fixed | LapGuide::Flexible => {
                 let w = &rules.lap_slipring;
-                assert!(w.x_mm.contains(d.lap_guide_x_mm) && w.z_mm.contains(d.lap_guide_z_mm));
+                assert!(
+                    w.x_mm.contains(d.booster.lap_guide_x_mm)
+                        && w.z_mm.contains(d.booster.lap_guide_z_mm)
+                );
                 assert_eq!(
-                    d.lap_guide_angle_deg, 0.0,
+                    d.booster.lap_guide_angle_deg, 0.0,
                     "design {i}: slipring with an angle"
                 );
             }
@@ -181,26 +266,30 @@ fn sample_of_500_covers_every_level_and_wide_region() {
     let rules = RuleSettings::default();
     let count = |f: &dyn Fn(&Design) -> bool| all.iter().filter(|d| f(d)).count();
     // Balanced LHS levels: 500 / 2 booster types, 500 / 4 lap guides, 500 / 3 postures.
-    assert_eq!(count(&|d| d.booster_type == BoosterType::Full), 250);
+    assert_eq!(count(&|d| d.booster.booster_type == BoosterType::Full), 250);
     for t in [
         LapGuide::Wide,
         LapGuide::Narrow,
         LapGuide::Fixed,
         LapGuide::Flexible,
     ] {
-        assert_eq!(count(&|d| d.lap_guide_type == t), 125, "{t:?}");
+        assert_eq!(count(&|d| d.booster.lap_guide_type == t), 125, "{t:?}");
     }
-    assert!(count(&|d| d.isofix) == 250);
-    assert!(count(&|d| d.shoulder_guide_type == ShoulderGuide::Free) > 0);
-    assert!(count(&|d| d.shoulder_guide_type == ShoulderGuide::Flexible) > 0);
+    assert!(count(&|d| d.booster.isofix) == 250);
+    assert!(count(&|d| d.booster.shoulder_guide_type == ShoulderGuide::Free) > 0);
+    assert!(count(&|d| d.booster.shoulder_guide_type == ShoulderGuide::Flexible) > 0);
     for region in [
         WideRegion::Aft,
         WideRegion::ForwardLow,
         WideRegion::ForwardHigh,
     ] {
         let n = count(&|d| {
-            d.lap_guide_type == LapGuide::Wide
-                && wide_region(&rules.lap_wide, d.lap_guide_x_mm, d.lap_guide_z_mm) == region
+            d.booster.lap_guide_type == LapGuide::Wide
+                && wide_region(
+                    &rules.lap_wide,
+                    d.booster.lap_guide_x_mm,
+                    d.booster.lap_guide_z_mm,
+                ) == region
         });
         assert!(n > 0, "no wide guide in {region:?}");
     }

@@ -1,9 +1,8 @@
 //! A bad user-given parameter space (or rule/sampler setting) is refused with a typed error
 //! that names the parameter, both from Rust and from a TOML table.
 
-use dag::study::{
-    Interval, ParamSpace, RuleSettings, SamplerSettings, ShoulderGuide, StudyError, sample,
-};
+use dag::booster::ShoulderGuide;
+use dag::study::{Interval, ParamSpace, RuleSettings, SamplerSettings, StudyError, sample};
 
 fn refuse(space: &ParamSpace) -> StudyError {
     sample(
