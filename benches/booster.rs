@@ -2,11 +2,12 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dag::booster::*;
+use dag::testkit;
 
 fn bench_build(c: &mut Criterion) {
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let s = BoosterSettings::default();
-    let spec = demo::reference_spec();
+    let spec = testkit::reference_spec();
     c.bench_function("booster_build_reference", |b| {
         b.iter(|| build(&spec, &bench, &s).unwrap())
     });

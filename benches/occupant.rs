@@ -4,8 +4,8 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dag::occupant::seat_samples::sample_seat;
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, catalog, position};
+use dag::testkit::sample_seat;
 
 fn bench(c: &mut Criterion) {
     let st = OccupantSettings::default();

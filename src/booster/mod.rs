@@ -8,7 +8,6 @@ pub mod bench_settings;
 pub mod body;
 pub mod build;
 pub mod checks;
-pub mod demo;
 pub mod error;
 pub mod estimates;
 pub mod export;

@@ -236,7 +236,7 @@ mod tests {
     use super::*;
     use crate::booster::bench::build_bench;
     use crate::booster::bench_settings::BenchSettings;
-    use crate::booster::demo::reference_spec;
+    use crate::testkit::reference_spec;
 
     #[test]
     fn fig7_parameters_are_recovered_from_the_resting_profile() {

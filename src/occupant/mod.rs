@@ -12,8 +12,7 @@
 //!   joints (joint `k` has child body `k + 1`), landmarks, reference posture;
 //! - `seed(r, e, &settings)` / `catalog(&settings)` - the 30 pre-settling seeds;
 //! - `position(&model, &seeds, &SeatGeometry, &PositionSettings)` - Table A2, returns a
-//!   `Placement` or a typed `PositionError`;
-//! - `seat_samples::sample_seat(i)` - deterministic plausible seats for tests and benches.
+//!   `Placement` or a typed `PositionError`.
 
 pub mod anthropometry;
 pub mod error;
@@ -23,7 +22,6 @@ pub mod joints;
 pub mod landmarks;
 pub mod model;
 pub mod position;
-pub mod seat_samples;
 pub mod seeds;
 pub mod segments;
 pub mod surfaces;

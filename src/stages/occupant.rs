@@ -10,10 +10,10 @@ use crate::engine::stage::{
     InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
 };
 use crate::engine::{ParamValue, Params};
-use crate::occupant::position::{Placement, SagittalFrame, SeatGeometry};
+use crate::occupant::position::{Placement, SeatGeometry};
 use crate::occupant::seeds::{Seed, seed_of};
-use crate::occupant::surfaces::Surface;
 use crate::occupant::{OccupantModel, OccupantSettings, PositionSettings, position};
+use crate::scene::seat_geometry;
 use crate::study::Design;
 use serde::{Deserialize, Serialize};
 
@@ -127,49 +127,6 @@ impl Stage for SeedStage {
     }
     fn show(&self, _: &str, payload: &[u8]) -> serde_json::Value {
         show_json::<Seed>(payload)
-    }
-}
-
-/// The seat as positioning sees it, from the placed booster and the bench (global XZ).
-pub fn seat_geometry(booster: &Booster, bench: &Bench, psis_gap_target_mm: f64) -> SeatGeometry {
-    let p = &booster.profile;
-    let xz = |v: [f64; 3]| [v[0], v[2]];
-    let cushion_w = p.cushion_width_mm;
-    let seatback = (!booster.surfaces.seatback_front_mm.is_empty()).then(|| {
-        let mut pts = booster.surfaces.seatback_front_mm.clone();
-        pts.reverse(); // bottom-up -> top-down
-        Surface {
-            points_xz_mm: pts,
-            width_mm: booster.surfaces.seatback_width_mm,
-        }
-    });
-    SeatGeometry {
-        bench_cushion: Surface {
-            points_xz_mm: vec![bench.cushion.surface_start_mm, bench.cushion.surface_end_mm],
-            width_mm: bench.cushion.width_mm,
-        },
-        bench_back: Surface {
-            points_xz_mm: vec![bench.back.surface_end_mm, bench.back.surface_start_mm],
-            width_mm: bench.back.width_mm,
-        },
-        booster_cushion_1: Surface {
-            points_xz_mm: vec![p.bight_mm, p.seatpan_inflection_mm],
-            width_mm: cushion_w,
-        },
-        booster_cushion_2: Surface {
-            points_xz_mm: vec![
-                p.seatpan_inflection_mm,
-                p.seatpan_end_mm,
-                p.cushion_bottom_front_mm,
-            ],
-            width_mm: cushion_w,
-        },
-        booster_seatback: seatback,
-        seatback_frame: SagittalFrame {
-            origin_xz_mm: xz(p.seatback_frame.origin_mm),
-            axis_xz: xz(p.seatback_frame.x_axis),
-        },
-        psis_gap_target_mm,
     }
 }
 

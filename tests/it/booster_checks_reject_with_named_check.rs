@@ -3,6 +3,7 @@
 //! into the bench back, and a cushion too thin for 3 elements of 4 mm.
 
 use dag::booster::*;
+use dag::testkit;
 
 fn reject(spec: BoosterSpec) -> Rejection {
     let bench = build_bench(&BenchSettings::default()).unwrap();
@@ -19,7 +20,7 @@ fn cushion_past_bench_end() {
         total_cushion_length_mm: 400.0,
         cushion_length_1_mm: 280.0,
         cushion_length_2_mm: 120.0,
-        ..demo::reference_spec()
+        ..testkit::reference_spec()
     });
     assert_eq!(r.check, Check::CushionPastBenchEnd);
     let msg = r.to_string();
@@ -34,7 +35,7 @@ fn seatpan_into_bench_cushion() {
     let r = reject(BoosterSpec {
         cushion_depth_bight_mm: 35.0,
         cushion_angle_2_deg: 130.0,
-        ..demo::reference_spec()
+        ..testkit::reference_spec()
     });
     assert_eq!(r.check, Check::BenchCushionInterference, "{r}");
 }
@@ -44,7 +45,7 @@ fn seatback_into_bench_back() {
     let r = reject(BoosterSpec {
         seatback_depth_bight_mm: 150.0,
         seatback_depth_300_mm: 20.0,
-        ..demo::reference_spec()
+        ..testkit::reference_spec()
     });
     assert_eq!(r.check, Check::BenchBackInterference, "{r}");
 }
@@ -55,7 +56,7 @@ fn too_thin_to_mesh() {
         cushion_depth_bight_mm: 11.0,
         cushion_angle_1_deg: 75.0,
         cushion_angle_2_deg: 75.0,
-        ..demo::reference_spec()
+        ..testkit::reference_spec()
     });
     assert_eq!(r.check, Check::MeshableThickness, "{r}");
 }
@@ -65,7 +66,7 @@ fn bad_spec_names_the_field() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let spec = BoosterSpec {
         cushion_length_2_mm: 50.0,
-        ..demo::reference_spec()
+        ..testkit::reference_spec()
     };
     let e = build(&spec, &bench, &BoosterSettings::default()).unwrap_err();
     assert!(e.to_string().contains("total_cushion_length_mm"), "{e}");

@@ -5,10 +5,11 @@
 use crate::readers;
 use dag::booster::export::booster_deck;
 use dag::booster::*;
+use dag::testkit;
 use dynars::deck::parse_deck;
 
 fn variants() -> Vec<BoosterSpec> {
-    let r = demo::reference_spec();
+    let r = testkit::reference_spec();
     let mut v = vec![r.clone()];
     v.push(BoosterSpec {
         cushion_stiffness: Stiffness::Low,

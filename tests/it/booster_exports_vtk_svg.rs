@@ -4,11 +4,17 @@
 
 use dag::booster::export::{booster_vtk, profile_svg};
 use dag::booster::*;
+use dag::testkit;
 
 #[test]
 fn vtk_counts_match_the_meshes() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
-    let b = build(&demo::reference_spec(), &bench, &BoosterSettings::default()).unwrap();
+    let b = build(
+        &testkit::reference_spec(),
+        &bench,
+        &BoosterSettings::default(),
+    )
+    .unwrap();
     let text = booster_vtk(&b, Some(&bench)).unwrap();
     let mut lines = text.lines();
     let find = |lines: &mut std::str::Lines, key: &str| -> Vec<usize> {
@@ -38,7 +44,7 @@ fn vtk_counts_match_the_meshes() {
 #[test]
 fn svg_is_balanced_and_labelled() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
-    let spec = demo::reference_spec();
+    let spec = testkit::reference_spec();
     let b = build(&spec, &bench, &BoosterSettings::default()).unwrap();
     let svg = profile_svg(&b, &bench);
     // Tag balance: every opened element is closed in order (self-closing tags excluded).

@@ -4,12 +4,13 @@
 
 use dag::booster::GuideName::*;
 use dag::booster::*;
+use dag::testkit;
 
 #[test]
 fn table_a6_matrix() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let s = BoosterSettings::default();
-    let full = demo::reference_spec();
+    let full = testkit::reference_spec();
     let backless = BoosterSpec {
         booster_type: BoosterType::Backless,
         seatback_depth_bight_mm: 0.0,
@@ -50,7 +51,7 @@ fn lap_sliprings_at_sampled_position() {
     let spec = BoosterSpec {
         lap_guide_type: LapGuide::Fixed,
         lap_guide_angle_deg: 0.0,
-        ..demo::reference_spec()
+        ..testkit::reference_spec()
     };
     let b = build(&spec, &bench, &BoosterSettings::default()).unwrap();
     let f = &b.profile.seatpan_frame;

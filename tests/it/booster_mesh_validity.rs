@@ -7,6 +7,7 @@
 
 use dag::booster::mesh::{HEX_EDGES, HEX_FACES, hex_corner_jacobians};
 use dag::booster::*;
+use dag::testkit;
 use rayon::prelude::*;
 
 /// Upper edge bound for in-plane and lateral edges where the depth ratio allows it, mm.
@@ -197,7 +198,7 @@ fn check(b: &Booster, topology: bool) -> Report {
 fn two_hundred_generated_designs_mesh_validly() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let settings = BoosterSettings::default();
-    let specs = demo::demo_specs(2024, 240);
+    let specs = testkit::demo_specs(2024, 240);
     let built: Vec<Booster> = specs
         .par_iter()
         .filter_map(|s| build(s, &bench, &settings).ok())

@@ -2,6 +2,7 @@
 //! building the same design twice gives byte-identical postcard artifacts.
 
 use dag::booster::*;
+use dag::testkit;
 
 #[test]
 fn toml_overrides_and_unknown_keys() {
@@ -22,15 +23,15 @@ fn toml_overrides_and_unknown_keys() {
         (14.0, 0.02, 50.8)
     );
     let spec: BoosterSpec =
-        toml::from_str(&toml::to_string(&demo::reference_spec()).unwrap()).unwrap();
-    assert_eq!(spec, demo::reference_spec());
+        toml::from_str(&toml::to_string(&testkit::reference_spec()).unwrap()).unwrap();
+    assert_eq!(spec, testkit::reference_spec());
 }
 
 #[test]
 fn same_design_same_bytes() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let s = BoosterSettings::default();
-    let spec = demo::demo_specs(5, 1).pop().unwrap();
+    let spec = testkit::demo_specs(5, 1).pop().unwrap();
     let a = build(&spec, &bench, &s).map(|b| postcard::to_allocvec(&b).unwrap());
     let b = build(&spec, &bench, &s).map(|b| postcard::to_allocvec(&b).unwrap());
     assert_eq!(a, b);

@@ -3,6 +3,7 @@
 //! it equals the profile outline areas (shoelace) times the widths. Mass = volume x 2.34e-7.
 
 use dag::booster::*;
+use dag::testkit;
 
 fn shoelace(p: &[[f64; 2]]) -> f64 {
     let n = p.len();
@@ -33,7 +34,7 @@ fn box_like_design_on_a_level_bench() {
         cushion_length_2_mm: 100.0,
         cushion_breadth_mm: 400.0,
         shoulder_guide_y_mm: 150.0,
-        ..demo::reference_spec()
+        ..testkit::reference_spec()
     };
     let b = build(&spec, &bench, &s).unwrap();
     let expect = (80.0 + 300.0) * 60.0 * 400.0 + 80.0 * s.seatback_height_mm * 300.0;
@@ -50,7 +51,7 @@ fn generated_designs_volume_is_outline_area_times_width() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let s = BoosterSettings::default();
     let mut n = 0;
-    for spec in demo::demo_specs(99, 30) {
+    for spec in testkit::demo_specs(99, 30) {
         let Ok(b) = build(&spec, &bench, &s) else {
             continue;
         };

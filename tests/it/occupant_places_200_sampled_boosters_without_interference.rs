@@ -10,7 +10,7 @@ use dag::occupant::position::Step;
 use dag::occupant::seeds::catalog;
 use dag::occupant::surfaces::SurfaceId;
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, position};
-use dag::stages::occupant::seat_geometry;
+use dag::scene::seat_geometry;
 use dag::study::{ParamSpace, RuleSettings, SamplerSettings, sample_designs};
 
 #[test]

@@ -2,10 +2,10 @@
 //! every placed occupant is clear of booster and bench, its PSIS gap equals the posture
 //! target within 1 mm, and it keeps 2 mm above booster cushion segments 1 and 2.
 
-use dag::occupant::seat_samples::sample_seat;
 use dag::occupant::{
     OccupantModel, OccupantSettings, PositionSettings, Step, SurfaceId, catalog, position,
 };
+use dag::testkit::sample_seat;
 
 #[test]
 fn two_hundred_designs_place_without_interference() {

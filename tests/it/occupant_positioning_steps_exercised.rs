@@ -3,8 +3,8 @@
 
 use std::collections::BTreeMap;
 
-use dag::occupant::seat_samples::sample_seat;
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, catalog, position};
+use dag::testkit::sample_seat;
 
 #[test]
 fn rotation_and_leg_raise_steps_both_occur() {

@@ -4,7 +4,7 @@
 
 use crate::rng;
 
-use super::spec::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide, Stiffness};
+use crate::booster::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide, Stiffness};
 
 /// A splitmix64 stream ([`crate::rng::splitmix64`]) with the draws the generator needs.
 #[derive(Debug, Clone)]
