@@ -12,24 +12,18 @@
 //!   joints (joint `k` has child body `k + 1`), landmarks, reference posture;
 //! - `seed(r, e, &settings)` / `catalog(&settings)` - the 30 pre-settling seeds;
 //! - `position(&model, &seeds, &SeatGeometry, &PositionSettings)` - Table A2, returns a
-//!   `Placement` or a typed `PositionError`;
-//! - `seat_samples::sample_seat(i)` - deterministic plausible seats for tests and benches.
+//!   `Placement` or a typed `PositionError`.
 
 pub mod anthropometry;
 pub mod error;
 pub mod export;
-pub(crate) mod gjk;
 pub mod interference;
 pub mod joints;
 pub mod landmarks;
-pub(crate) mod math;
 pub mod model;
-pub(crate) mod p3;
 pub mod position;
-pub mod seat_samples;
 pub mod seeds;
 pub mod segments;
-pub mod shape;
 pub mod surfaces;
 
 pub use anthropometry::{
@@ -44,5 +38,4 @@ pub use position::{
 };
 pub use seeds::{Seed, catalog, seed};
 pub use segments::{Pose, Segment, SegmentId};
-pub use shape::{ContactShape, ShapeKind};
 pub use surfaces::{Surface, SurfaceId};

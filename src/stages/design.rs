@@ -6,7 +6,8 @@ use crate::engine::stage::{ParamError, StageCtx, StageError};
 use crate::study::Design;
 use serde::{Deserialize, Serialize};
 
-/// Fields of [`Design`] a graph file may override per design (all but `index`).
+/// Fields of the flat design record (`Design::to_flat`) a graph file may override per design
+/// (all but `index`).
 pub const DESIGN_FIELDS: &[&str] = &[
     "booster_type",
     "seatback_depth_bight_mm",
@@ -54,27 +55,15 @@ impl DesignOverrides {
         if self.0.is_empty() {
             return Ok(design.clone());
         }
-        let mut v = serde_json::to_value(design).map_err(|e| e.to_string())?;
+        let mut v = design.to_flat();
         for (k, tv) in &self.0 {
-            if v.get(k).is_none() {
+            let Some(slot) = v.get_mut(k) else {
                 return Err(format!("unknown design field `{k}`"));
-            }
-            v[k] = serde_json::to_value(tv).map_err(|e| e.to_string())?;
+            };
+            *slot = serde_json::to_value(tv).map_err(|e| e.to_string())?;
         }
-        serde_json::from_value(v).map_err(|e| e.to_string())
+        Design::from_flat(v).map_err(|e| e.to_string())
     }
-}
-
-/// The booster's spec from a design: the same field names, so the map is by name; the
-/// restraint/occupant fields stay behind.
-pub fn spec_of(d: &Design) -> Result<BoosterSpec, String> {
-    let mut v = serde_json::to_value(d).map_err(|e| e.to_string())?;
-    if let Some(m) = v.as_object_mut() {
-        for k in ["index", "lap_anchor", "posture"] {
-            m.remove(k);
-        }
-    }
-    serde_json::from_value(v).map_err(|e| format!("design {} -> booster spec: {e}", d.index))
 }
 
 /// One design: the sampled values, with optional per-design overrides from the graph file.
@@ -99,7 +88,7 @@ impl DomainStage for DesignStage {
     ) -> Result<Produced<Self::Out>, StageError> {
         let d = o.apply(&d).map_err(StageError::msg)?;
         // The booster sees only its spec, so a posture or anchor change leaves it fresh.
-        let spec = spec_of(&d).map_err(StageError::msg)?;
+        let spec = d.booster.clone();
         Ok((d, spec).into())
     }
 }
@@ -119,10 +108,8 @@ mod tests {
             &[],
         )
         .expect("sample");
-        let v = serde_json::to_value(&ds[0]).unwrap();
+        let v = ds[0].to_flat();
         let mut fields: Vec<&str> = v
-            .as_object()
-            .unwrap()
             .keys()
             .map(|k| k.as_str())
             .filter(|k| *k != "index")

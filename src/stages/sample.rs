@@ -154,11 +154,11 @@ impl DomainStage for Sample {
 }
 
 /// The design table as CSV (RFC 4180 quoting), one row per design, columns named as the
-/// `Design` fields.
+/// fields of the flat design record (`Design::to_flat`).
 pub fn designs_csv(designs: &[Design]) -> Result<String, String> {
     let rows: Vec<serde_json::Value> = designs
         .iter()
-        .map(|d| serde_json::to_value(d).unwrap_or_default())
+        .map(|d| serde_json::Value::Object(d.to_flat()))
         .collect();
     let Some(serde_json::Value::Object(first)) = rows.first() else {
         return Ok(String::new());

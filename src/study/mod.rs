@@ -18,7 +18,6 @@ mod estimates;
 mod lhs;
 mod params;
 mod phi_p;
-mod rng;
 mod rules;
 mod sampler;
 mod unit;
@@ -28,12 +27,8 @@ pub use estimates::{
     AngledWindow, LinearFit, PositionWindow, RuleSettings, ShoulderWindow, WideWindow,
 };
 pub use lhs::{latin_hypercube, random_lhs};
-pub use params::{
-    BoosterType, Design, Interval, LapAnchor, LapGuide, ParamSpace, Posture, ShoulderGuide,
-    Stiffness, table_ii,
-};
+pub use params::{Design, Interval, LapAnchor, ParamSpace, Posture, table_ii};
 pub use phi_p::{Metric, distance, min_distance, phi_p};
-pub use rng::{Rng, splitmix64};
 pub use rules::{Realizer, WideRegion, realize, wide_angle_range, wide_region};
 pub use sampler::{SamplerSettings, resample, sample};
 pub use unit::{ActiveMask, ContinuousCoord, LevelCoord, UnitPoint};
