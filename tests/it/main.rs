@@ -4,6 +4,7 @@ mod common;
 mod pipeline;
 mod readers;
 
+mod artifact_encodings_are_pinned_to_their_stage_versions;
 mod booster_checks_reject_with_named_check;
 mod booster_deck_accepted_by_dynars;
 mod booster_exports_vtk_svg;

@@ -1,0 +1,184 @@
+//! The encoded bytes of a reference value of every artifact type are pinned (by BLAKE3
+//! digest) together with the version of the stage that produces it. A change to an
+//! artifact's layout or to what its stage computes for the same inputs — which makes a
+//! cached result differ from what a clean run would compute — fails here until the stage's
+//! `VERSION` is bumped and the pin updated; the failure message gives both.
+use dag::booster::{BenchSettings, BoosterSettings, build, build_bench};
+use dag::engine::Digest;
+use dag::occupant::seeds::{catalog, seed_of};
+use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, position};
+use dag::scene::seat_geometry;
+use dag::stages::artifacts::{DesignTable, OccupantArtifact, Positioned, StudyTable};
+use dag::stages::typed::{Artifact, DomainStage};
+use dag::stages::verdict::{Rejected, Verdict};
+use dag::stages::{bench, booster, design, occupant, position as pos, sample, seed, table};
+use dag::study::{Design, LapAnchor, Posture, UnitPoint};
+use dag::testkit::reference_spec;
+
+/// (artifact type, producing stage, its version when pinned, digest of the reference bytes).
+const PINS: &[(&str, &str, u32, &str)] = &[
+    (
+        "design",
+        "design",
+        1,
+        "9edbcedeebc4f0526d2a87afefa12e4814a70e6388bf895f8ba88a1b55cbf18c",
+    ),
+    (
+        "booster-spec",
+        "design",
+        1,
+        "4533dbf5ba08fc53ee048a5c58b5fbeb77118b14b059898c6e5e75dd1cfbd922",
+    ),
+    (
+        "design-table",
+        "sample",
+        1,
+        "e2bb3fd5017c91b7cf4ed0308f56d68c51faf752634398da638ba577e64f5fc7",
+    ),
+    (
+        "bench",
+        "bench",
+        1,
+        "aea85a43056315779ac4be0c9405f32dba743aa5361c5c2effed81df0124fa39",
+    ),
+    (
+        "booster",
+        "booster",
+        1,
+        "a211c796f5ff4396366c77144cac5f0f61b9368bb8ee895478978b398c2bacbe",
+    ),
+    (
+        "booster",
+        "booster",
+        1,
+        "6541d6fb163ae1acb6eeef0724901af0da9d7cd6d09ad85ca7b69327cdfb105f",
+    ),
+    (
+        "occupant-model",
+        "occupant",
+        1,
+        "b61b6f3be69354f15f3588eada1f7b84c3cbafdc0a7a22cf3e893c912bb6f50c",
+    ),
+    (
+        "seed",
+        "seed",
+        1,
+        "15c0458f6fcf56ce5650bca3af410857b5312ca6de65b5fbd9b72fab88ed67b3",
+    ),
+    (
+        "placement",
+        "position",
+        1,
+        "27dee67ee3829fdf9a031ba6f202deed26ec4bbe9332fe70768ff06bb2162016",
+    ),
+    (
+        "study-table",
+        "study-table",
+        1,
+        "60eaabf60de90720d104732a56c1d49dfd7c62190e03f447da094f0be81b87bd",
+    ),
+];
+
+fn pinned<S: DomainStage, A: Artifact>(value: &A, got: &mut Vec<(String, String, u32, String)>) {
+    got.push((
+        A::TYPE.to_string(),
+        S::NAME.to_string(),
+        S::VERSION,
+        Digest::of(&value.encode()).hex(),
+    ));
+}
+
+#[test]
+fn artifact_encodings_are_pinned_to_their_stage_versions() {
+    let spec = reference_spec();
+    let design = Design {
+        index: 7,
+        booster: spec.clone(),
+        lap_anchor: LapAnchor::Aft,
+        posture: Posture::Moderate,
+    };
+    let table_of_designs = DesignTable {
+        points: vec![UnitPoint {
+            continuous: vec![0.125, 0.5, 0.875],
+            levels: vec![0, 1, 2],
+        }],
+        designs: vec![design.clone()],
+    };
+    let bench_v = build_bench(&BenchSettings::default()).expect("bench");
+    let booster_v: Verdict<_> =
+        Verdict::Ok(build(&spec, &bench_v, &BoosterSettings::default()).expect("booster"));
+    let rejected: Verdict<dag::booster::Booster> = Verdict::Rejected(Rejected {
+        stage: "booster".into(),
+        check: "CushionPastBenchEnd".into(),
+        detail: "cushion bottom front at 557.4 mm; the bench cushion ends at 510.0 mm".into(),
+    });
+    let occ_settings = OccupantSettings::default();
+    let model = OccupantModel::build(&occ_settings).expect("occupant");
+    let occ = OccupantArtifact {
+        settings: occ_settings.clone(),
+        model: model.clone(),
+    };
+    let seed_v = seed_of(&model, 2, 3, &occ_settings).expect("seed");
+    let seeds = catalog(&occ_settings).expect("catalog");
+    let Verdict::Ok(b) = &booster_v else {
+        unreachable!()
+    };
+    let seat = seat_geometry(b, &bench_v, design.posture.psis_gap_mm());
+    let placed: Verdict<Positioned> =
+        match position(&model, &seeds, &seat, &PositionSettings::default()) {
+            Ok(placement) => Verdict::Ok(Positioned { placement, seat }),
+            Err(e) => panic!("the reference design must place: {e}"),
+        };
+    let study = StudyTable {
+        rows: table::rows(
+            &[design.clone(), design.clone()],
+            &[booster_v.clone(), rejected.clone()],
+            &[
+                placed.clone(),
+                Verdict::Rejected(match &rejected {
+                    Verdict::Rejected(r) => r.clone(),
+                    _ => unreachable!(),
+                }),
+            ],
+        ),
+    };
+
+    let mut got = Vec::new();
+    pinned::<design::DesignStage, _>(&design, &mut got);
+    pinned::<design::DesignStage, _>(&spec, &mut got);
+    pinned::<sample::Sample, _>(&table_of_designs, &mut got);
+    pinned::<bench::BenchStage, _>(&bench_v, &mut got);
+    pinned::<booster::BoosterStage, _>(&booster_v, &mut got);
+    pinned::<booster::BoosterStage, _>(&rejected, &mut got);
+    pinned::<occupant::OccupantStage, _>(&occ, &mut got);
+    pinned::<seed::SeedStage, _>(&seed_v, &mut got);
+    pinned::<pos::PositionStage, _>(&placed, &mut got);
+    pinned::<table::TableStage, _>(&study, &mut got);
+
+    let table_text: String = got
+        .iter()
+        .map(|(t, s, v, d)| format!("    ({t:?}, {s:?}, {v}, {d:?}),\n"))
+        .collect();
+    assert_eq!(got.len(), PINS.len(), "pins to write:\n{table_text}");
+    let mut problems = Vec::new();
+    for ((t, s, v, d), (pt, ps, pv, pd)) in got.iter().zip(PINS) {
+        assert_eq!(
+            (t.as_str(), s.as_str()),
+            (*pt, *ps),
+            "pins out of order:\n{table_text}"
+        );
+        if d != pd && v == pv {
+            problems.push(format!(
+                "artifact `{t}` from stage `{s}` encodes differently but the stage is still v{v}: \
+                 bump `{s}`'s VERSION (a cached result is no longer what a clean run computes)"
+            ));
+        } else if d != pd || v != pv {
+            problems.push(format!("stage `{s}` is v{v} now: update its pin"));
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{}\nnew pins:\n{table_text}",
+        problems.join("\n")
+    );
+}
