@@ -13,6 +13,7 @@ mod graph;
 mod output;
 mod run;
 mod show;
+mod signals;
 mod status;
 mod worker;
 

@@ -8,7 +8,7 @@ use crate::engine::schedule::{Observer, Outcome, RunOptions, run_with};
 use crate::engine::{Graph, Store};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 static CANCEL: AtomicBool = AtomicBool::new(false);
 
@@ -48,6 +48,10 @@ impl Observer for Progress {
     }
 }
 
+/// Most parallel jobs one run starts (a typo such as `-j 100000` would otherwise spawn
+/// that many threads or processes).
+pub const MAX_JOBS: usize = 256;
+
 pub fn run(a: RunArgs) -> Result<i32, CliError> {
     // A store that does not exist yet is created only once the graph file is accepted.
     let (graph, mut store) = if a.store.store.is_dir() {
@@ -63,12 +67,11 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
     for w in &store.actions.load_warnings {
         eprintln!("dag: warning: {w}");
     }
-    let _ = ctrlc::set_handler(|| {
-        if CANCEL.swap(true, Ordering::SeqCst) {
-            std::process::exit(exit::INTERRUPTED);
-        }
-        eprintln!("dag: interrupted; finishing running nodes (Ctrl-C again to abort)");
-    });
+    super::signals::install(
+        &CANCEL,
+        "interrupted: nothing new starts, running commands are killed (their process groups), \
+         other running nodes finish and are kept; signal again to exit at once",
+    );
     let show_bar = !a.quiet && !a.json && std::io::stderr().is_terminal();
     let bar = ProgressBar::with_draw_target(
         Some(0),
@@ -93,12 +96,23 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
     };
     if let Some(j) = a.jobs {
         opts.jobs = j.max(1);
+        if opts.jobs > MAX_JOBS {
+            eprintln!("dag: warning: --jobs {j} is capped to {MAX_JOBS}");
+            opts.jobs = MAX_JOBS;
+        }
     }
+    // Stage scratch dirs live outside the store (a command cannot `rm -rf` its way into it).
+    let scratch = crate::engine::exec::scratch_root().map_err(|e| {
+        anyhow::anyhow!(
+            "cannot create a scratch dir in {}: {e}",
+            std::env::temp_dir().display()
+        )
+    })?;
     let mut exec: Box<dyn Executor> = match a.executor {
         ExecutorKind::Local => Box::new(LocalExecutor::new(
             opts.jobs,
             store.blobs.clone(),
-            store.root.join("tmp"),
+            scratch.path().to_path_buf(),
         )),
         ExecutorKind::Process => {
             let exe = std::env::current_exe()
@@ -173,7 +187,7 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
         emit(&s);
     }
     let code = if rec.interrupted {
-        exit::INTERRUPTED
+        super::signals::exit_code()
     } else if !rec.failed.is_empty() {
         exit::FAILED
     } else {

@@ -4,12 +4,12 @@
 use super::CliError;
 use super::args::WorkerArgs;
 use crate::engine::exec::worker::run_job_dir;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 static CANCEL: AtomicBool = AtomicBool::new(false);
 
 pub fn worker(a: WorkerArgs) -> Result<i32, CliError> {
-    let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
+    super::signals::install(&CANCEL, "");
     let exit = run_job_dir(&a.job_dir, &crate::stages::registry(), &CANCEL)
         .map_err(|e| CliError::Usage(e.to_string()))?;
     Ok(exit.code())

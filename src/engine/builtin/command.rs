@@ -13,6 +13,11 @@
 //! recorded in the effective settings as `env_captured.<NAME>` (so `WHO=alice` then
 //! `WHO=bob` reruns the node instead of serving alice's output). Nothing per node path is
 //! passed (no `DAG_NODE`): two paths doing the same work share one key and one result.
+//! The program itself (`argv[0]`, or `sh` for `run`) is resolved on that PATH when the
+//! graph is loaded and its path and BLAKE3 digest are keyed as `program.path` /
+//! `program.blake3`, so an upgraded binary reruns its nodes. Commands run in a scratch dir
+//! outside the store, get SIGKILL if `dag` dies (Linux parent-death signal), lose their
+//! background children when they end, and may not declare a symlink as an output.
 //! Inputs: any names; an input bound to one artifact is materialised as the file `<name>`,
 //! one bound to several as the directory `<name>/` holding `0000`, `0001`, ….
 //! stdout and stderr go to one log kept with the record; a non-zero exit fails the node and
@@ -32,6 +37,62 @@ pub const DEFAULT_PATH: &str = "/usr/local/bin:/usr/bin:/bin";
 
 /// Top-level setting holding the captured `pass_env` values (see the module docs).
 pub const ENV_CAPTURED: &str = crate::engine::settings::ENV_CAPTURED;
+
+/// Setting holding the resolved program: `{ path, blake3 }` (see [`program_identity`]).
+pub const PROGRAM: &str = "program";
+
+/// The program `name` as the command will find it on `path_var`: its absolute path and the
+/// BLAKE3 of its bytes (cached per file, size and mtime, so a 7,000-node study hashes each
+/// binary once). A relative name with a `/` is resolved at run time in the scratch dir and
+/// is not identified here (`None`); a name found nowhere on the PATH is refused now.
+pub fn program_identity(name: &str, path_var: &str) -> Result<Option<ParamValue>, ParamError> {
+    use std::collections::{BTreeMap, HashMap};
+    use std::path::PathBuf;
+    use std::sync::Mutex;
+    static CACHE: Mutex<Option<HashMap<(PathBuf, u64, i64), String>>> = Mutex::new(None);
+    if name.is_empty() || (name.contains('/') && !name.starts_with('/')) {
+        return Ok(None);
+    }
+    let found = if name.starts_with('/') {
+        Some(PathBuf::from(name))
+    } else {
+        path_var
+            .split(':')
+            .filter(|d| !d.is_empty())
+            .map(|d| std::path::Path::new(d).join(name))
+            .find(|p| p.is_file())
+    };
+    let field = if name == "sh" { "run" } else { "argv" };
+    let Some(path) = found else {
+        return Err(ParamError::new(
+            field,
+            format!("program `{name}` is not on the command's PATH ({path_var})"),
+        ));
+    };
+    let meta = std::fs::metadata(&path)
+        .map_err(|e| ParamError::new(field, format!("{}: {e}", path.display())))?;
+    #[cfg(unix)]
+    let mtime = std::os::unix::fs::MetadataExt::mtime_nsec(&meta)
+        + 1_000_000_000 * std::os::unix::fs::MetadataExt::mtime(&meta);
+    #[cfg(not(unix))]
+    let mtime = 0i64;
+    let id = (path.clone(), meta.len(), mtime);
+    let mut cache = CACHE.lock().unwrap_or_else(|p| p.into_inner());
+    let digest = match cache.get_or_insert_with(HashMap::new).get(&id) {
+        Some(d) => d.clone(),
+        None => {
+            let bytes = std::fs::read(&path)
+                .map_err(|e| ParamError::new(field, format!("{}: {e}", path.display())))?;
+            let d = blake3::hash(&bytes).to_hex().to_string();
+            cache.get_or_insert_with(HashMap::new).insert(id, d.clone());
+            d
+        }
+    };
+    let mut t = BTreeMap::new();
+    t.insert("path".into(), ParamValue::Str(path.display().to_string()));
+    t.insert("blake3".into(), ParamValue::Str(digest));
+    Ok(Some(ParamValue::Table(t)))
+}
 
 /// Lines of log shown in a failure message.
 const TAIL_LINES: usize = 20;
@@ -54,16 +115,13 @@ fn outputs_of(params: &Params) -> Vec<String> {
     }
 }
 
-/// SIGKILLs the process group `pgid` (the command and its children); without a libc
-/// binding, through the system's `kill`.
+/// SIGKILLs the process group `pgid` (the command and everything it started).
 fn kill_group(pgid: u32) {
     #[cfg(unix)]
-    let _ = Proc::new("kill")
-        .args(["-KILL", "--", &format!("-{pgid}")])
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status();
+    // SAFETY: kill(2) with a negative pid signals a process group; no memory is touched.
+    unsafe {
+        libc::kill(-(pgid as libc::pid_t), libc::SIGKILL);
+    }
     #[cfg(not(unix))]
     let _ = pgid;
 }
@@ -116,7 +174,7 @@ impl Stage for Command {
                 ("pass_env", ParamValue::List(l)) => l
                     .iter()
                     .all(|x| matches!(x, ParamValue::Str(s) if !s.is_empty() && !s.contains('='))),
-                (ENV_CAPTURED, ParamValue::Table(t)) => {
+                (ENV_CAPTURED | PROGRAM, ParamValue::Table(t)) => {
                     t.values().all(|x| matches!(x, ParamValue::Str(_)))
                 }
                 ("version", ParamValue::Int(_)) => true,
@@ -161,14 +219,11 @@ impl Stage for Command {
     /// `pass_env` variables captured from this process's environment (an unset variable is
     /// captured as unset: absent from `env_captured`).
     fn resolve(&self, given: &Params) -> Result<Params, ParamError> {
-        if given.get(ENV_CAPTURED).is_some() {
-            return Err(ParamError::new(
-                ENV_CAPTURED,
-                "is filled in from `pass_env` by dag itself; list the names in `pass_env`",
-            ));
-        }
         self.check(given)?;
         let mut eff = given.clone();
+        // Filled in below, whatever the graph says (so resolving is idempotent).
+        eff.0.remove(ENV_CAPTURED);
+        eff.0.remove(PROGRAM);
         let mut env = match eff.0.remove("env") {
             Some(ParamValue::Table(t)) => t,
             _ => Default::default(),
@@ -176,6 +231,25 @@ impl Stage for Command {
         env.entry("PATH".into())
             .or_insert_with(|| ParamValue::Str(DEFAULT_PATH.into()));
         eff.0.insert("env".into(), ParamValue::Table(env));
+        // The program that will run, resolved on the command's PATH, with its digest: a
+        // changed binary (an upgraded solver, another `sh`) reruns the node.
+        let path_var = match eff.get("env") {
+            Some(ParamValue::Table(t)) => match t.get("PATH") {
+                Some(ParamValue::Str(p)) => p.clone(),
+                _ => DEFAULT_PATH.to_string(),
+            },
+            _ => DEFAULT_PATH.to_string(),
+        };
+        let program = match given.get("argv") {
+            Some(ParamValue::List(argv)) => match argv.first() {
+                Some(ParamValue::Str(p)) => p.clone(),
+                _ => String::new(),
+            },
+            _ => "sh".to_string(),
+        };
+        if let Some(resolved) = program_identity(&program, &path_var)? {
+            eff.0.insert(PROGRAM.into(), resolved);
+        }
         if let Some(ParamValue::List(names)) = given.get("pass_env") {
             let captured: std::collections::BTreeMap<String, ParamValue> = names
                 .iter()
@@ -282,7 +356,20 @@ impl Stage for Command {
         // Its own process group, so that a timeout or an interrupt kills everything the
         // command started, not only the shell running it.
         #[cfg(unix)]
-        std::os::unix::process::CommandExt::process_group(&mut cmd, 0);
+        {
+            use std::os::unix::process::CommandExt;
+            cmd.process_group(0);
+            // SAFETY: between fork and exec only async-signal-safe calls: prctl(2) asks the
+            // kernel to SIGKILL the command when the thread that started it dies (a
+            // SIGKILLed `dag` leaves no solver running).
+            unsafe {
+                cmd.pre_exec(|| {
+                    #[cfg(target_os = "linux")]
+                    libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL as libc::c_ulong);
+                    Ok(())
+                });
+            }
+        }
         let started = Instant::now();
         let mut child = cmd.spawn().map_err(|e| io("cannot start the command", e))?;
         let mut wait = Duration::from_micros(200);
@@ -310,6 +397,8 @@ impl Stage for Command {
             std::thread::sleep(wait);
             wait = (wait * 2).min(Duration::from_millis(20));
         };
+        // Background children the command left behind die with it.
+        kill_group(child.id());
         let log = std::fs::read(&log_path).unwrap_or_default();
         if !status.success() {
             let code = status
@@ -323,6 +412,24 @@ impl Stage for Command {
         }
         let mut payloads = Vec::new();
         for o in outputs_of(params) {
+            // Only regular files: a symlink could hand over anything outside the scratch dir.
+            match std::fs::symlink_metadata(dir.path().join(&o)) {
+                Ok(m) if m.file_type().is_symlink() => {
+                    return Err(StageError {
+                        message: format!(
+                            "declared output `{o}` is a symlink (refused: outputs must be regular files in the scratch dir)"
+                        ),
+                        log_tail: Some(tail(&log, TAIL_LINES)),
+                    });
+                }
+                Ok(m) if !m.is_file() => {
+                    return Err(StageError {
+                        message: format!("declared output `{o}` is not a regular file"),
+                        log_tail: Some(tail(&log, TAIL_LINES)),
+                    });
+                }
+                _ => {}
+            }
             match std::fs::read(dir.path().join(&o)) {
                 Ok(b) => payloads.push(b),
                 Err(e) => {

@@ -304,3 +304,12 @@ pub fn run_stage(r: &StageRun<'_>, inputs: &Inputs, blobs: &Blobs) -> Result<Ran
         duration_ms,
     })
 }
+
+/// A fresh scratch root for stages, **outside the store** (under the system temp dir, or
+/// `TMPDIR`), so a command that deletes `../..` of its working directory cannot reach the
+/// cache. Removed when dropped.
+pub fn scratch_root() -> std::io::Result<tempfile::TempDir> {
+    tempfile::Builder::new()
+        .prefix("dag-scratch-")
+        .tempdir_in(std::env::temp_dir())
+}

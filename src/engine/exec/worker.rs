@@ -7,7 +7,7 @@
 //! JOB_DIR/result       written by the worker, atomically, as its last act ([`WorkerResult`])
 //! JOB_DIR/cancel       created by the scheduler side to ask a running worker to stop
 //! JOB_DIR/worker.log   the worker process's stdout and stderr (the process executor)
-//! JOB_DIR/scratch/     the stage's scratch root
+//! (scratch)           the stage's scratch root: a fresh dir outside the store (`scratch_root`)
 //! ```
 //!
 //! Both files are framed the same way: magic (`DAGJ` job, `DAGR` result) · format u16 LE ·
@@ -290,8 +290,16 @@ fn run_job(
         }
         items.push((name.clone(), v));
     }
-    let scratch = dir.join(SCRATCH_DIR);
-    if let Err(e) = std::fs::create_dir_all(&scratch) {
+    let scratch_dir = super::scratch_root();
+    let scratch = scratch_dir
+        .as_ref()
+        .map(|d| d.path().to_path_buf())
+        .unwrap_or_else(|_| dir.join(SCRATCH_DIR));
+    if let Err(e) = scratch_dir
+        .as_ref()
+        .map(|_| ())
+        .or_else(|_| std::fs::create_dir_all(&scratch))
+    {
         let error = format!("{}: {e}", scratch.display());
         return failed(error, None, WorkerExit::Failed);
     }
