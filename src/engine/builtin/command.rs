@@ -49,7 +49,9 @@ pub fn program_identity(name: &str, path_var: &str) -> Result<Option<ParamValue>
     use std::collections::{BTreeMap, HashMap};
     use std::path::PathBuf;
     use std::sync::Mutex;
-    static CACHE: Mutex<Option<HashMap<(PathBuf, u64, i64), String>>> = Mutex::new(None);
+    /// (path, size, mtime ns) -> BLAKE3 hex.
+    type Digests = HashMap<(PathBuf, u64, i64), String>;
+    static CACHE: Mutex<Option<Digests>> = Mutex::new(None);
     if name.is_empty() || (name.contains('/') && !name.starts_with('/')) {
         return Ok(None);
     }
