@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::{Check, Rejection};
+use super::error::{BoosterError, Check, Rejection, SettingsError};
 use super::estimates::BoosterSettings;
 use super::hex::{
     Block, Side, cells_for, extrude, grid_edge_range, join_i, patch, push_shells, side_quads,
@@ -74,6 +74,53 @@ fn layers(t_min: f64, t_max: f64, s: &BoosterSettings) -> Result<usize, Rejectio
     }
     let want = (t_max / s.target_edge_mm).round() as usize;
     Ok(want.clamp(min_layers, cap))
+}
+
+/// Solid elements the mesher will make for this profile (the same cell counts as
+/// [`mesh_body`], no allocation), in floating point.
+fn element_count(p: &Profile, s: &BoosterSettings) -> Result<f64, Rejection> {
+    let (h, hmin) = (s.target_edge_mm, s.min_edge_mm);
+    let thick: Vec<f64> = p
+        .cushion_patches_mm
+        .iter()
+        .flat_map(|q| [dist(q[0], q[3]), dist(q[1], q[2])])
+        .collect();
+    let t_min = thick.iter().cloned().fold(f64::INFINITY, f64::min);
+    let t_max = thick.iter().cloned().fold(0.0, f64::max);
+    let nj = layers(t_min, t_max, s)? as f64;
+    let ni: f64 = p
+        .cushion_patches_mm
+        .iter()
+        .map(|q| cells_for(dist(q[0], q[1]).max(dist(q[3], q[2])), h, hmin, 1) as f64)
+        .sum();
+    let mut n = ni * nj * cells_for(p.cushion_width_mm, h, hmin, 1) as f64;
+    if let Some(q) = &p.seatback_patch_mm {
+        let ni = layers(
+            dist(q[0], q[1]).min(dist(q[3], q[2])),
+            dist(q[0], q[1]).max(dist(q[3], q[2])),
+            s,
+        )? as f64;
+        let nj = cells_for(dist(q[0], q[3]).max(dist(q[1], q[2])), h, hmin, 1) as f64;
+        n += ni * nj * cells_for(p.seatback_width_mm, h, hmin, 1) as f64;
+    }
+    Ok(n)
+}
+
+/// Refuses a mesh of more than `max_mesh_elements` solids before allocating it.
+pub fn check_element_count(p: &Profile, s: &BoosterSettings) -> Result<(), BoosterError> {
+    let n = element_count(p, s)?;
+    if n > s.max_mesh_elements as f64 {
+        return Err(BoosterError::Settings(SettingsError {
+            field: "max_mesh_elements",
+            value: s.max_mesh_elements as f64,
+            reason: format!(
+                "this design would mesh into {n:.0} elements (target_edge_mm = {}); raise \
+                 target_edge_mm or the cap",
+                s.target_edge_mm
+            ),
+        }));
+    }
+    Ok(())
 }
 
 /// Meshes the placed profile.

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::bench::Bench;
-use super::body::{MeshStats, mesh_body, part_id};
+use super::body::{MeshStats, check_element_count, mesh_body, part_id};
 use super::checks::check_fit;
 use super::error::BoosterError;
 use super::estimates::BoosterSettings;
@@ -76,6 +76,7 @@ pub fn build(
     settings.validate()?;
     let profile = build_profile(spec, bench, settings);
     check_fit(&profile, bench, settings)?;
+    check_element_count(&profile, settings)?;
     let body = mesh_body(&profile, spec.cushion_stiffness, settings)?;
     let joint = body.seatback.as_ref().map(|sb| {
         joint(

@@ -75,7 +75,18 @@ pub struct BoosterSettings {
     pub first_id: u32,
     /// First part/material/section id of the booster (id layout).
     pub first_part_id: u32,
+    /// Most solid elements a booster mesh may have (not physics: a guard). Checked before
+    /// anything is allocated: against an upper bound for the largest Table II booster when
+    /// the graph is loaded ([`BoosterSettings::mesh_elements_bound`]), and against the
+    /// design's exact count before meshing. estimate: 2,000,000 (the default 10 mm edge
+    /// gives ~70,000 for the largest booster; 4 mm edges ~1.1 million).
+    pub max_mesh_elements: u64,
 }
+
+/// Largest booster envelope the bound assumes, mm: cushion length, breadth and depth, and
+/// seatback depth (Table II maxima: 405.7, 447.9, 142.8 and 197.0 mm, rounded up).
+const ENVELOPE_CUSHION_MM: [f64; 3] = [410.0, 450.0, 145.0];
+const ENVELOPE_SEATBACK_DEPTH_MM: f64 = 200.0;
 
 impl Default for BoosterSettings {
     fn default() -> Self {
@@ -106,6 +117,7 @@ impl Default for BoosterSettings {
             isofix_group_nodes: 12,
             first_id: 8_000_001,
             first_part_id: 801,
+            max_mesh_elements: 2_000_000,
         }
     }
 }
@@ -139,6 +151,28 @@ pub fn low_stiffness_foam_default() -> FoamLaw {
 }
 
 impl BoosterSettings {
+    /// Upper bound of the solid element count of the largest booster Table II allows
+    /// (cushion plus a seatback of `seatback_height_mm`), with the cell counts the mesher
+    /// uses (`hex::cells_for` along, layers through), in floating point (no overflow).
+    pub fn mesh_elements_bound(&self) -> f64 {
+        let (h, hmin) = (self.target_edge_mm, self.min_edge_mm);
+        let along = |len: f64| {
+            (len / h)
+                .round()
+                .max(1.0)
+                .min((len / hmin).floor().max(1.0))
+        };
+        let through = |t: f64| {
+            (t / h)
+                .round()
+                .min((t / hmin).floor())
+                .max(f64::from(self.min_elements_through))
+        };
+        let [cl, cb, cd] = ENVELOPE_CUSHION_MM;
+        along(cl) * along(cb) * through(cd)
+            + along(self.seatback_height_mm) * along(cb) * through(ENVELOPE_SEATBACK_DEPTH_MM)
+    }
+
     /// Refuses unusable values, naming the setting.
     pub fn validate(&self) -> Result<(), SettingsError> {
         if !(self.placement_gap_mm >= 0.0 && self.placement_gap_mm.is_finite()) {
@@ -197,6 +231,18 @@ impl BoosterSettings {
                 field: "high_stiffness_poisson",
                 value: self.high_stiffness_poisson,
                 reason: "must be in (-1, 0.5)".into(),
+            });
+        }
+        let bound = self.mesh_elements_bound();
+        if bound.is_nan() || bound > self.max_mesh_elements as f64 {
+            return Err(SettingsError {
+                field: "target_edge_mm",
+                value: self.target_edge_mm,
+                reason: format!(
+                    "the largest booster would mesh into about {bound:.3e} elements, more than \
+                     max_mesh_elements = {} (raise target_edge_mm and min_edge_mm, or the cap)",
+                    self.max_mesh_elements
+                ),
             });
         }
         self.low_stiffness_foam.validate("low_stiffness_foam")

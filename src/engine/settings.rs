@@ -83,6 +83,23 @@ pub fn leaves(p: &Params) -> Vec<(String, &ParamValue)> {
     out
 }
 
+/// The first float that is not finite (NaN, `inf`, `-inf`), with the dotted name of its
+/// leaf (a float inside a list is named by the list's leaf): every float setting must be a
+/// number, whatever a stage's own checks say.
+pub fn non_finite(p: &Params) -> Option<(String, f64)> {
+    fn first(v: &ParamValue) -> Option<f64> {
+        match v {
+            ParamValue::Float(f) if !f.is_finite() => Some(*f),
+            ParamValue::List(items) => items.iter().find_map(first),
+            ParamValue::Table(t) => t.values().find_map(first),
+            _ => None,
+        }
+    }
+    leaves(p)
+        .into_iter()
+        .find_map(|(name, v)| first(v).map(|f| (name, f)))
+}
+
 /// The given leaves of a node: those of `given` (the merged graph params), each marked
 /// `defaults` when its top-level name came only from `[defaults.<stage>]`.
 pub fn given_sources(given: &Params, from_defaults: &[&str]) -> Vec<(String, SettingSource)> {

@@ -251,7 +251,19 @@ pub fn export_stem(node: &str) -> String {
 }
 
 /// Writes one export file `dir/name` (parent directories created); the error names the path.
+/// `name` must stay inside `dir` (no absolute path, no `..` or `.` component).
 pub fn write_export(dir: &Path, name: &str, bytes: &[u8]) -> Result<PathBuf, StageError> {
+    let rel = Path::new(name);
+    if name.is_empty()
+        || !rel
+            .components()
+            .all(|c| matches!(c, std::path::Component::Normal(_)))
+    {
+        return Err(StageError::msg(format!(
+            "export file name {name:?} is not a plain relative path inside {}",
+            dir.display()
+        )));
+    }
     let p = dir.join(name);
     let err = |e: std::io::Error, at: &Path| StageError::msg(format!("{}: {e}", at.display()));
     if let Some(parent) = p.parent() {

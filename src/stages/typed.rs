@@ -12,7 +12,7 @@
 //!   itself returns is flagged too.
 use super::verdict::{Rejected, Verdict};
 use crate::engine::codec;
-use crate::engine::settings::unknown_given;
+use crate::engine::settings::{leaves, non_finite, unknown_given};
 use crate::engine::stage::{
     InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError,
 };
@@ -81,7 +81,51 @@ impl Settings for NoSettings {}
 
 /// Decodes settings from params (code defaults fill what the graph leaves out).
 pub fn decode_settings<S: Settings>(params: &Params) -> Result<S, ParamError> {
-    params.deserialize().map_err(ParamError::from_serde)
+    params
+        .deserialize()
+        .map_err(|msg| serde_error_naming_the_param(msg, params))
+}
+
+/// A serde message mapped to the dotted parameter it is about: a name it quotes (an unknown
+/// or missing field), else the given leaf holding the value it quotes (`invalid value:
+/// integer `-1``, `invalid type: string "x"`), never the value itself.
+fn serde_error_naming_the_param(msg: String, given: &Params) -> ParamError {
+    let given_leaves = leaves(given);
+    let quoted = msg.split('`').nth(1).filter(|_| msg.contains('`'));
+    if let Some(q) = quoted
+        && let Some((name, _)) = given_leaves
+            .iter()
+            .find(|(n, _)| n == q || n.ends_with(&format!(".{q}")))
+    {
+        return ParamError::new(name.clone(), msg);
+    }
+    let shows_value = |v: &ParamValue| match v {
+        ParamValue::Int(i) => msg.contains(&format!("integer `{i}`")),
+        ParamValue::Float(f) => {
+            msg.contains(&format!("floating point `{f}`"))
+                || msg.contains(&format!("floating point `{f:?}`"))
+        }
+        ParamValue::Str(s) => msg.contains(&format!("string {s:?}")),
+        ParamValue::Bool(b) => msg.contains(&format!("boolean `{b}`")),
+        _ => false,
+    };
+    if msg.starts_with("invalid ")
+        && let Some((name, _)) = given_leaves.iter().find(|(_, v)| shows_value(v))
+    {
+        return ParamError::new(name.clone(), msg);
+    }
+    let pe = ParamError::from_serde(msg);
+    // A quoted value (`-1`) is not a parameter name.
+    let is_name = pe
+        .param
+        .chars()
+        .all(|c| c.is_alphanumeric() || c == '_' || c == '.')
+        && !pe.param.starts_with(|c: char| c.is_ascii_digit());
+    if is_name {
+        pe
+    } else {
+        ParamError::new("", pe.reason)
+    }
 }
 
 /// The canonical params form of settings (every field, defaults included).
@@ -100,8 +144,15 @@ pub fn encode_settings<S: Settings>(s: &S) -> Result<Params, ParamError> {
     }
 }
 
-/// Effective settings of `given`: decoded, validated, re-encoded; unknown names refused.
+/// Effective settings of `given`: every float finite, decoded, validated, re-encoded;
+/// unknown names refused.
 pub fn resolve_settings<S: Settings>(given: &Params) -> Result<Params, ParamError> {
+    if let Some((name, f)) = non_finite(given) {
+        return Err(ParamError::new(
+            name,
+            format!("must be a finite number, got {f}"),
+        ));
+    }
     let s: S = decode_settings(given)?;
     s.validate()?;
     let eff = encode_settings(&s)?;
