@@ -3,7 +3,7 @@
 use super::file::InputDecl;
 use super::parser::{Decl, Deferred, sorted};
 use super::path_index::PathIndex;
-use super::template::glob_match;
+use super::template::Glob;
 use super::{BoundInput, GraphError, GraphErrorKind, Node, NodeId};
 use crate::engine::stage::{ANY, InputSpec, OutputSpec};
 use std::collections::HashMap;
@@ -92,9 +92,10 @@ impl<'p> Binder<'p> {
                     } else {
                         let paths = self.paths;
                         let sp = self.sorted_paths.get_or_insert_with(|| sorted(paths));
+                        let glob = Glob::new(node_ref);
                         let v: Vec<NodeId> = sp
                             .iter()
-                            .filter(|(p, _)| glob_match(node_ref, p))
+                            .filter(|(p, _)| glob.matches(p))
                             .map(|(_, i)| *i)
                             .collect();
                         self.glob_cache.insert(node_ref.to_string(), v.clone());

@@ -46,6 +46,19 @@ pub enum GraphErrorKind {
     OverrideMatchesNothing {
         pattern: String,
     },
+    /// A node path that is empty, holds a NUL or control character, is absolute, or has an
+    /// empty, `.` or `..` component (an export would write outside its target).
+    BadPath(String),
+    /// More nodes (or a longer list) than `[graph] max_nodes`, or a count that overflows:
+    /// refused before anything is allocated.
+    TooLarge(String),
+    /// The file declares no `[[node]]` (empty or whitespace only, say).
+    NoNodes,
+    /// The file is not UTF-8 text.
+    NotUtf8 {
+        /// Byte offset of the first invalid byte.
+        offset: usize,
+    },
 }
 
 /// A refused graph.
@@ -128,6 +141,16 @@ impl fmt::Display for GraphError {
             GraphErrorKind::OverrideMatchesNothing { pattern } => {
                 write!(f, "override pattern `{pattern}` matches no node")
             }
+            GraphErrorKind::BadPath(e) => write!(f, "{e}"),
+            GraphErrorKind::TooLarge(e) => write!(f, "{e}"),
+            GraphErrorKind::NoNodes => write!(
+                f,
+                "the graph declares no nodes (add a [[node]] table with a path and a stage)"
+            ),
+            GraphErrorKind::NotUtf8 { offset } => write!(
+                f,
+                "not UTF-8 text (invalid byte at offset {offset}); graph files are UTF-8 TOML"
+            ),
         }
     }
 }
@@ -135,6 +158,15 @@ impl fmt::Display for GraphError {
 /// 1-based line of a byte offset.
 pub fn line_of(src: &str, offset: usize) -> usize {
     src.as_bytes()[..offset.min(src.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+/// 1-based line of a byte offset of raw bytes (a file that is not UTF-8).
+pub fn line_of_bytes(src: &[u8], offset: usize) -> usize {
+    src[..offset.min(src.len())]
         .iter()
         .filter(|&&b| b == b'\n')
         .count()

@@ -30,7 +30,15 @@ pub struct GraphMeta {
     pub name: Option<String>,
     #[serde(default)]
     pub description: Option<String>,
+    /// Most nodes the graph may expand to (and longest fan-out list), checked before
+    /// anything is allocated; default [`DEFAULT_MAX_NODES`].
+    #[serde(default)]
+    pub max_nodes: Option<u64>,
 }
+
+/// Default `[graph] max_nodes`: 2,000,000 (the 700k-node benchmark study fits almost three
+/// times; a typo such as `range = [0, 10000000]` is refused instead of exhausting memory).
+pub const DEFAULT_MAX_NODES: u64 = 2_000_000;
 
 /// A list of values: literal, or `{ range = [start, end] }` (end exclusive).
 #[derive(Debug, Clone, Deserialize)]

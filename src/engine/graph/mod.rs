@@ -29,7 +29,11 @@
 //! ```
 //! Refused before anything runs, with file, line, node and param: TOML errors, unknown
 //! stage kinds, unknown/missing inputs, references to missing nodes, wrong artifact types,
-//! params the stage rejects, duplicate paths, bad templates, cycles (every node on them).
+//! params the stage rejects (a NaN or infinite float among them), duplicate paths, bad
+//! templates, cycles (every node on them), files that are not UTF-8 or declare no node,
+//! node paths that are empty, absolute, hold a NUL or a `.`/`..`/empty component, and
+//! graphs (or fan-out lists) larger than `[graph] max_nodes` (default 2,000,000; counts
+//! are computed with checked arithmetic before anything is allocated).
 mod bind;
 pub mod error;
 mod file;
@@ -100,18 +104,26 @@ pub struct Graph {
 impl Graph {
     /// Reads, expands and validates a graph file.
     pub fn load(path: &Path, registry: &Registry) -> Result<Graph, GraphError> {
-        let src = std::fs::read_to_string(path).map_err(|e| GraphError {
+        let err = |line, kind| GraphError {
             file: path.to_path_buf(),
-            line: 0,
+            line,
             node: None,
             param: None,
-            kind: GraphErrorKind::Io(e.to_string()),
+            kind,
+        };
+        let bytes = std::fs::read(path).map_err(|e| err(0, GraphErrorKind::Io(e.to_string())))?;
+        let src = String::from_utf8(bytes).map_err(|e| {
+            let offset = e.utf8_error().valid_up_to();
+            err(
+                error::line_of_bytes(e.as_bytes(), offset),
+                GraphErrorKind::NotUtf8 { offset },
+            )
         })?;
         Graph::parse(path, &src, registry)
     }
 
     /// Expands and validates graph source text (`path` is used in messages); the phases
-    /// are the methods of [`parser::Parser`].
+    /// are the methods of the private `parser::Parser` (see `src/engine/graph/parser.rs`).
     pub fn parse(path: &Path, src: &str, registry: &Registry) -> Result<Graph, GraphError> {
         parser::Parser::new(path, src, registry)?.parse()
     }

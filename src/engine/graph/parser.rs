@@ -15,9 +15,9 @@
 //!    [`Graph::reorder`].
 use super::bind::Binder;
 use super::error::LineIndex;
-use super::file::{self, ForDecl, GraphFile, InputDecl, ListDecl};
+use super::file::{self, DEFAULT_MAX_NODES, ForDecl, GraphFile, InputDecl, ListDecl};
 use super::path_index::PathIndex;
-use super::template::{Binding, glob_match, interpolate, interpolate_param};
+use super::template::{Binding, Glob, interpolate, interpolate_param};
 use super::{Graph, GraphError, GraphErrorKind, Node, NodeId};
 use crate::engine::fasthash::FastMap;
 use crate::engine::params::{ParamValue, Params};
@@ -71,6 +71,8 @@ pub(super) struct Parser<'a> {
     lines: LineIndex,
     registry: &'a Registry,
     gf: GraphFile,
+    /// `[graph] max_nodes`.
+    max_nodes: usize,
 }
 
 type Resolved = Result<Params, ParamError>;
@@ -104,11 +106,29 @@ impl<'a> Parser<'a> {
                 kind: GraphErrorKind::Parse(e.message().to_string()),
             }
         })?;
+        let max_nodes = gf.graph.max_nodes.unwrap_or(DEFAULT_MAX_NODES);
+        let at = |line, kind| GraphError {
+            file: path.to_path_buf(),
+            line,
+            node: None,
+            param: None,
+            kind,
+        };
+        if max_nodes == 0 {
+            return Err(at(
+                0,
+                GraphErrorKind::TooLarge("[graph] max_nodes must be >= 1".into()),
+            ));
+        }
+        if gf.node.is_empty() {
+            return Err(at(1, GraphErrorKind::NoNodes));
+        }
         Ok(Parser {
             path,
             lines,
             registry,
             gf,
+            max_nodes: usize::try_from(max_nodes).unwrap_or(usize::MAX),
         })
     }
 
@@ -188,7 +208,7 @@ impl<'a> Parser<'a> {
         let mut vars = BTreeMap::new();
         for (name, decl) in &self.gf.vars {
             let line = self.line(decl.span().start);
-            let list = expand_list(decl.get_ref()).map_err(|e| {
+            let list = expand_list(decl.get_ref(), self.max_nodes).map_err(|e| {
                 self.err(
                     line,
                     None,
@@ -273,14 +293,16 @@ impl<'a> Parser<'a> {
             Some(ForDecl::Inline(m)) => m
                 .iter()
                 .map(|(n, l)| {
-                    expand_list(l).map(|v| (n.clone(), v)).map_err(|e| {
-                        self.err(
-                            line,
-                            node,
-                            None,
-                            GraphErrorKind::BadTemplate(format!("for.{n}: {e}")),
-                        )
-                    })
+                    expand_list(l, self.max_nodes)
+                        .map(|v| (n.clone(), v))
+                        .map_err(|e| {
+                            self.err(
+                                line,
+                                node,
+                                None,
+                                GraphErrorKind::BadTemplate(format!("for.{n}: {e}")),
+                            )
+                        })
                 })
                 .collect(),
         }
@@ -299,19 +321,18 @@ impl<'a> Parser<'a> {
     /// Pass 1: every node's path (only), so overrides and references can be resolved
     /// before any node is built; paths must be unique.
     fn paths(&self, decls: &[Decl]) -> Result<Paths, GraphError> {
-        let total: usize = decls
-            .iter()
-            .map(|d| CrossProduct::new(&d.lists).len())
-            .sum();
+        let total = self.node_count(decls)?;
         let mut paths: Vec<String> = Vec::with_capacity(total);
         let mut decl_of: Vec<u32> = Vec::with_capacity(total);
         for (di, (decl, d)) in decls.iter().zip(&self.gf.node).enumerate() {
             let d = d.get_ref();
             for binding in CrossProduct::new(&decl.lists) {
-                paths.push(
-                    interpolate(d.path.get_ref(), &binding)
-                        .map_err(|e| self.tmpl_err(d, decl.line, e))?,
-                );
+                let p = interpolate(d.path.get_ref(), &binding)
+                    .map_err(|e| self.tmpl_err(d, decl.line, e))?;
+                if let Err(why) = check_path(&p) {
+                    return Err(self.err(decl.line, None, None, GraphErrorKind::BadPath(why)));
+                }
+                paths.push(p);
                 decl_of.push(di as u32);
             }
         }
@@ -328,6 +349,51 @@ impl<'a> Parser<'a> {
         Ok(Paths { paths, index })
     }
 
+    /// How many nodes the declarations expand to, in checked arithmetic, at most
+    /// `max_nodes` (before any path is allocated).
+    fn node_count(&self, decls: &[Decl]) -> Result<usize, GraphError> {
+        let mut total: usize = 0;
+        for (decl, d) in decls.iter().zip(&self.gf.node) {
+            let too_large = |why: String| {
+                self.err(
+                    decl.line,
+                    Some(d.get_ref().path.get_ref()),
+                    None,
+                    GraphErrorKind::TooLarge(why),
+                )
+            };
+            let sizes = || {
+                decl.lists
+                    .iter()
+                    .map(|(n, v)| format!("{n}: {}", v.len()))
+                    .collect::<Vec<_>>()
+                    .join(" x ")
+            };
+            let n = CrossProduct::count(&decl.lists).ok_or_else(|| {
+                too_large(format!(
+                    "the cross product of its `for` lists ({}) overflows a node count",
+                    sizes()
+                ))
+            })?;
+            total = total
+                .checked_add(n)
+                .filter(|&t| t <= self.max_nodes)
+                .ok_or_else(|| {
+                    too_large(format!(
+                        "the graph expands to more than [graph] max_nodes = {} nodes \
+                         (this declaration: {n}{})",
+                        self.max_nodes,
+                        if decl.lists.is_empty() {
+                            String::new()
+                        } else {
+                            format!(" = {}", sizes())
+                        }
+                    ))
+                })?;
+        }
+        Ok(total)
+    }
+
     /// Which overrides apply to which node, in file order; each must match a node.
     fn overrides<'p>(
         &self,
@@ -341,8 +407,9 @@ impl<'a> Parser<'a> {
             let od = o.get_ref();
             let hits: Vec<NodeId> = if od.pattern.contains('*') {
                 let sp = sorted_paths.get_or_insert_with(|| sorted(paths));
+                let glob = Glob::new(&od.pattern);
                 sp.iter()
-                    .filter(|(p, _)| glob_match(&od.pattern, p))
+                    .filter(|(p, _)| glob.matches(p))
                     .map(|(_, i)| *i)
                     .collect()
             } else {
@@ -772,7 +839,31 @@ fn order_cycle(ids: &[NodeId], nodes: &[Node]) -> Vec<NodeId> {
     ids.to_vec() // not reached: every node of an SCC lies on a cycle
 }
 
-fn expand_list(l: &ListDecl) -> Result<Vec<toml::Value>, String> {
+/// A node path must name a place inside any directory it is exported to: non-empty,
+/// relative, without NUL or control characters, and every `/`-separated component a plain
+/// name (not empty, `.` or `..`).
+fn check_path(p: &str) -> Result<(), String> {
+    let why = if p.is_empty() {
+        "is empty"
+    } else if p.contains('\0') {
+        "contains a NUL character"
+    } else if p.chars().any(char::is_control) {
+        "contains a control character"
+    } else if p.starts_with('/') {
+        "is absolute (node paths are relative, such as `design-0007/booster`)"
+    } else if p.split('/').any(str::is_empty) {
+        "has an empty component (`//` or a trailing `/`)"
+    } else if p.split('/').any(|c| c == "." || c == "..") {
+        "has a `.` or `..` component (an export would leave its directory)"
+    } else {
+        return Ok(());
+    };
+    Err(format!("node path {p:?} {why}"))
+}
+
+/// The values of a list; a range longer than `max` (the graph's `max_nodes`) is refused
+/// before anything is allocated.
+fn expand_list(l: &ListDecl, max: usize) -> Result<Vec<toml::Value>, String> {
     match l {
         // An empty fan-out would silently drop every node of its template (a typo such as
         // `range = [30, 30]`): refused like any other bad list.
@@ -780,6 +871,12 @@ fn expand_list(l: &ListDecl) -> Result<Vec<toml::Value>, String> {
             if b <= a {
                 return Err(format!(
                     "range [{a}, {b}] is empty (end is exclusive and must be > start)"
+                ));
+            }
+            let len = i128::from(*b) - i128::from(*a);
+            if len > max as i128 {
+                return Err(format!(
+                    "range [{a}, {b}] has {len} values, more than [graph] max_nodes = {max}"
                 ));
             }
             Ok((*a..*b).map(toml::Value::Integer).collect())
@@ -798,17 +895,21 @@ struct CrossProduct<'a> {
 }
 
 impl<'a> CrossProduct<'a> {
+    /// The number of combinations, `None` if it overflows.
+    fn count(lists: &[(String, Vec<toml::Value>)]) -> Option<usize> {
+        lists
+            .iter()
+            .try_fold(1usize, |n, (_, v)| n.checked_mul(v.len()))
+    }
+
+    /// Callers check [`CrossProduct::count`] first ([`Parser::node_count`]).
     fn new(lists: &'a [(String, Vec<toml::Value>)]) -> Self {
-        let total = lists.iter().map(|(_, v)| v.len()).product();
+        let total = Self::count(lists).expect("node count checked before expanding");
         CrossProduct {
             lists,
             next: 0,
             total,
         }
-    }
-
-    fn len(&self) -> usize {
-        self.total - self.next
     }
 }
 
