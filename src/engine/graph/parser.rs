@@ -23,7 +23,7 @@ use crate::engine::fasthash::FastMap;
 use crate::engine::params::{ParamValue, Params};
 use crate::engine::resources::Resources;
 use crate::engine::settings::{Sources, given_sources};
-use crate::engine::stage::{OutputSpec, ParamError, Registry, Stage};
+use crate::engine::stage::{InputSpec, OutputSpec, ParamError, Registry, Stage};
 use petgraph::graph::{DiGraph, NodeIndex};
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::Path;
@@ -75,16 +75,31 @@ pub(super) struct Parser<'a> {
     max_nodes: usize,
 }
 
-type Resolved = Result<Params, ParamError>;
+/// One node's effective settings with what follows from them alone.
+struct Resolved {
+    /// Canonical bytes of the effective settings (what the key hashes).
+    bytes: Box<[u8]>,
+    outputs: Arc<[OutputSpec]>,
+    inputs: Vec<InputSpec>,
+}
+
+/// The last resolution of one declaration, by its given params' bytes: consecutive nodes
+/// of a fan-out mostly share their params, and a resolve (a serde round trip for a typed
+/// stage), `outputs` and `inputs` then run once. One entry per declaration, so a fan-out
+/// whose every node differs (the 700k-node bench) keeps no table.
+type Last = Option<(Vec<u8>, Result<Arc<Resolved>, ParamError>)>;
 
 /// What pass 2 shares between nodes: one copy of each distinct outputs list, sources list
-/// and resources table, and the effective settings per (stage, given params).
+/// and resources table, and the last effective settings per declaration.
 struct Builder {
     outputs_seen: HashSet<Arc<[OutputSpec]>>,
     sources_seen: HashSet<Arc<Sources>>,
     resources_seen: HashMap<String, Arc<Resources>>,
     no_resources: Arc<Resources>,
-    resolved_memo: HashMap<(String, Vec<u8>), Resolved>,
+    last_resolved: Vec<Last>,
+    /// Last sources list per declaration, by its overrides (valid when no given top-level
+    /// value is a table, so the given leaf names are the declaration's and overrides' keys).
+    last_sources: Vec<Option<(Vec<usize>, Arc<Sources>)>>,
 }
 
 #[allow(clippy::result_large_err)]
@@ -452,7 +467,8 @@ impl<'a> Parser<'a> {
             sources_seen: HashSet::new(),
             resources_seen: HashMap::new(),
             no_resources: Arc::new(Resources::default()),
-            resolved_memo: HashMap::new(),
+            last_resolved: vec![None; decls.len()],
+            last_sources: vec![None; decls.len()],
         };
         let mut bind = Binder {
             paths,
@@ -464,28 +480,19 @@ impl<'a> Parser<'a> {
         let err = |l: usize, n: Option<&str>, p: Option<&str>, k| self.err(l, n, p, k);
         let mut first_bind_err: Option<GraphError> = None;
         let mut i: NodeId = 0;
-        for (decl, d) in decls.iter().zip(&self.gf.node) {
+        for (di, (decl, d)) in decls.iter().zip(&self.gf.node).enumerate() {
             let d = d.get_ref();
             for binding in CrossProduct::new(&decl.lists) {
                 let ovs = ov.of_node.get(&i).map(Vec::as_slice).unwrap_or(&[]);
                 let given = self.given_params(decl, d, &binding, ovs)?;
-                let params = self.effective(&mut b, decl, &given, ovs, &paths[i])?;
-                let sources = self.sources(&mut b, d, &given, ovs);
+                let resolved = self.effective(&mut b, di, decl, &given, ovs, &paths[i])?;
+                let sources = self.sources(&mut b, di, d, &given, ovs);
                 drop(given);
                 let resources = self.resources(&mut b, decl, d, ovs, &paths[i])?;
                 let refs = self.input_refs(decl, d, &binding)?;
-                let outs = decl.stage.outputs(&params);
-                let outputs = match b.outputs_seen.get(outs.as_slice()) {
-                    Some(o) => o.clone(),
-                    None => {
-                        let o: Arc<[OutputSpec]> = outs.into();
-                        b.outputs_seen.insert(o.clone());
-                        o
-                    }
-                };
+                let outputs = resolved.outputs.clone();
                 let inputs = if first_bind_err.is_none() {
-                    let specs = decl.stage.inputs(&params);
-                    bind.bind(&err, &nodes, i, decl, &specs, &refs)
+                    bind.bind(&err, &nodes, i, decl, &resolved.inputs, &refs)
                         .unwrap_or_else(|e| {
                             first_bind_err = Some(e);
                             Vec::new()
@@ -496,7 +503,7 @@ impl<'a> Parser<'a> {
                 nodes.push(Node {
                     path: String::new(),
                     stage: decl.stage.clone(),
-                    params_bytes: params.canonical_bytes().into_boxed_slice(),
+                    params_bytes: resolved.bytes.clone(),
                     sources,
                     resources,
                     inputs,
@@ -546,17 +553,39 @@ impl<'a> Parser<'a> {
     fn effective(
         &self,
         b: &mut Builder,
+        di: usize,
         decl: &Decl,
         given: &Params,
         ovs: &[usize],
         path: &str,
-    ) -> Result<Params, GraphError> {
-        let memo_key = (decl.stage.name().to_string(), given.canonical_bytes());
-        let resolved = match b.resolved_memo.get(&memo_key) {
-            Some(r) => r.clone(),
-            None => {
-                let r = decl.stage.resolve(given);
-                b.resolved_memo.insert(memo_key, r.clone());
+    ) -> Result<Arc<Resolved>, GraphError> {
+        let given_bytes = given.canonical_bytes();
+        let resolved = match &b.last_resolved[di] {
+            Some((g, r)) if *g == given_bytes => r.clone(),
+            _ => {
+                let r = decl.stage.resolve(given).map(|params| {
+                    let bytes = if params == *given {
+                        given_bytes.clone().into_boxed_slice()
+                    } else {
+                        params.canonical_bytes().into_boxed_slice()
+                    };
+                    let outs = decl.stage.outputs(&params);
+                    let outputs = match b.outputs_seen.get(outs.as_slice()) {
+                        Some(o) => o.clone(),
+                        None => {
+                            let o: Arc<[OutputSpec]> = outs.into();
+                            b.outputs_seen.insert(o.clone());
+                            o
+                        }
+                    };
+                    let inputs = decl.stage.inputs(&params);
+                    Arc::new(Resolved {
+                        bytes,
+                        outputs,
+                        inputs,
+                    })
+                });
+                b.last_resolved[di] = Some((given_bytes, r.clone()));
                 r
             }
         };
@@ -581,6 +610,29 @@ impl<'a> Parser<'a> {
     /// Which given leaves came from `[defaults.<stage>]` (the rest from the graph), one
     /// shared list per distinct answer.
     fn sources(
+        &self,
+        b: &mut Builder,
+        di: usize,
+        d: &file::NodeDecl,
+        given: &Params,
+        ovs: &[usize],
+    ) -> Arc<Sources> {
+        let flat = !given.0.values().any(|v| matches!(v, ParamValue::Table(_)));
+        if flat {
+            if let Some((o, s)) = &b.last_sources[di] {
+                if o.as_slice() == ovs {
+                    return s.clone();
+                }
+            }
+        }
+        let s = self.sources_uncached(b, d, given, ovs);
+        if flat {
+            b.last_sources[di] = Some((ovs.to_vec(), s.clone()));
+        }
+        s
+    }
+
+    fn sources_uncached(
         &self,
         b: &mut Builder,
         d: &file::NodeDecl,
