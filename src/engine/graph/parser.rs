@@ -618,12 +618,11 @@ impl<'a> Parser<'a> {
         ovs: &[usize],
     ) -> Arc<Sources> {
         let flat = !given.0.values().any(|v| matches!(v, ParamValue::Table(_)));
-        if flat {
-            if let Some((o, s)) = &b.last_sources[di] {
-                if o.as_slice() == ovs {
-                    return s.clone();
-                }
-            }
+        if flat
+            && let Some((o, s)) = &b.last_sources[di]
+            && o.as_slice() == ovs
+        {
+            return s.clone();
         }
         let s = self.sources_uncached(b, d, given, ovs);
         if flat {
