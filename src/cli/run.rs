@@ -6,6 +6,10 @@ use crate::engine::dirty::{DirtyReason, render};
 use crate::engine::exec::{Executor, LocalExecutor, ProcessExecutor};
 use crate::engine::schedule::{Observer, Outcome, RunOptions, run_with};
 use crate::engine::{Graph, Store};
+use crate::stages::artifacts::StudyTable;
+use crate::stages::table::Summary;
+use crate::stages::typed::Artifact;
+use crate::stages::verdict::FlagKind;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 use std::sync::atomic::AtomicBool;
@@ -51,6 +55,43 @@ impl Observer for Progress {
 /// Most parallel jobs one run starts (a typo such as `-j 100000` would otherwise spawn
 /// that many threads or processes).
 pub const MAX_JOBS: usize = 256;
+
+/// For each study-table node with a result (fresh or cached): what the study came to and
+/// the commands that show it.
+fn study_summary(graph: &Graph, store: &Store) -> String {
+    let mut s = String::new();
+    for n in graph
+        .nodes
+        .iter()
+        .filter(|n| n.stage.name() == "study-table")
+    {
+        let Ok((_, outs)) = super::show::outputs_of(store, &n.path) else {
+            continue;
+        };
+        let Some(t) = outs.first().and_then(|(_, b)| StudyTable::decode(b).ok()) else {
+            continue;
+        };
+        let sum = Summary::of(&t);
+        let example = t
+            .rows
+            .iter()
+            .find(|r| r.position == "placed")
+            .map(|r| format!("design-{:04}/position", r.design))
+            .unwrap_or_else(|| n.path.clone());
+        let store_arg = if store.root == std::path::Path::new("cache") {
+            String::new()
+        } else {
+            format!(" --store {}", store.root.display())
+        };
+        s.push_str(&format!(
+            "{}: {}\nresults: dag export {}{store_arg} --to results/   (CSV, one row per design)\n         dag explain {example}{store_arg}   (where its numbers came from)\n",
+            n.path,
+            sum.line(),
+            n.path,
+        ));
+    }
+    s
+}
 
 pub fn run(a: RunArgs) -> Result<i32, CliError> {
     // A store that does not exist yet is created only once the graph file is accepted.
@@ -160,8 +201,21 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
                 }
             }
         }
+        let mut passed_on = 0usize;
         for e in rec.executed.iter().filter(|e| !e.flags.is_empty()) {
-            s.push_str(&format!("flag  {}: {}\n", e.path, e.flags.join("; ")));
+            for f in &e.flags {
+                match FlagKind::of(f) {
+                    FlagKind::Rejected => s.push_str(&format!("reject {}: {f}\n", e.path)),
+                    FlagKind::Warning => s.push_str(&format!("warn   {}: {f}\n", e.path)),
+                    FlagKind::PassedOn => {}
+                }
+            }
+            if e.flags
+                .iter()
+                .any(|f| FlagKind::of(f) == FlagKind::PassedOn)
+            {
+                passed_on += 1;
+            }
         }
         for p in rec.skipped.iter().take(20) {
             s.push_str(&format!("skip  {p} (an upstream node failed)\n"));
@@ -170,9 +224,14 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
             s.push_str(&format!("skip  ... and {} more\n", rec.skipped.len() - 20));
         }
         s.push_str(&format!(
-            "{}: {} executed, {} cached, {} failed, {} skipped{} in {:.1} ms (run {})\n",
+            "{}: {} executed{}, {} cached, {} failed, {} skipped{} in {:.1} ms (run {})\n",
             graph.name,
-            rec.executed.len(),
+            rec.executed.len() - passed_on,
+            if passed_on > 0 {
+                format!(" (+{passed_on} not run: their design was rejected upstream)")
+            } else {
+                String::new()
+            },
             rec.cached,
             rec.failed.len(),
             rec.skipped.len(),
@@ -184,6 +243,7 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
             rec.elapsed_ms,
             rec.run_id
         ));
+        s.push_str(&study_summary(&graph, &store));
         emit(&s);
     }
     let code = if rec.interrupted {

@@ -48,7 +48,7 @@ impl DomainStage for BoosterStage {
             if !range.contains(b.mass_kg) {
                 // Not a rejection: the paper computes mass, it does not sample or check it.
                 flags.push(format!(
-                    "mass {:.2} kg outside the recorded range {}-{} kg (Table II #13)",
+                    "warning: mass {:.2} kg outside the recorded range {}-{} kg (Table II #13)",
                     b.mass_kg, range.min, range.max
                 ));
             }

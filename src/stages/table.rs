@@ -8,6 +8,7 @@ use crate::engine::stage::{Inputs, StageCtx, StageError};
 use crate::export::csv::CsvWriter;
 use crate::study::Design;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// One design's row.
@@ -189,5 +190,63 @@ impl DomainStage for TableStage {
             &name,
             text.as_bytes(),
         )?]))
+    }
+}
+
+/// What a study table says about the study, for the end of `dag run`: how many designs
+/// were built and placed, rejected (by which check), and kept with a warning.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Summary {
+    pub designs: usize,
+    /// Built and placed.
+    pub placed: usize,
+    /// Rejected by a check, per `stage: check`.
+    pub rejected: BTreeMap<String, usize>,
+    /// Kept, with a warning (a computed mass outside the Table II recorded range).
+    pub warned: usize,
+}
+
+impl Summary {
+    pub fn of(t: &StudyTable) -> Summary {
+        let range = crate::study::table_ii::MASS_KG;
+        let mut s = Summary {
+            designs: t.rows.len(),
+            ..Summary::default()
+        };
+        for r in &t.rows {
+            if let Some(check) = r.booster.strip_prefix("rejected: ") {
+                *s.rejected.entry(format!("booster {check}")).or_default() += 1;
+            } else if let Some(check) = r.position.strip_prefix("rejected: ") {
+                *s.rejected.entry(format!("position {check}")).or_default() += 1;
+            } else if r.position == "placed" {
+                s.placed += 1;
+            }
+            if r.mass_kg.is_some_and(|m| !range.contains(m)) {
+                s.warned += 1;
+            }
+        }
+        s
+    }
+
+    /// One line: `30 designs: 23 built and placed, 7 rejected (booster CushionPastBenchEnd 2, ...), 1 kept with a warning`.
+    pub fn line(&self) -> String {
+        let rejected: usize = self.rejected.values().sum();
+        let by: Vec<String> = self
+            .rejected
+            .iter()
+            .map(|(k, n)| format!("{k} {n}"))
+            .collect();
+        format!(
+            "{} designs: {} built and placed, {} rejected by a check{}, {} kept with a warning (mass outside the Table II range)",
+            self.designs,
+            self.placed,
+            rejected,
+            if by.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", by.join(", "))
+            },
+            self.warned
+        )
     }
 }

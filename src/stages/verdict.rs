@@ -54,3 +54,26 @@ impl Rejected {
         )
     }
 }
+
+/// What kind of irregularity flag a stage raised (by the fixed prefixes the stages write).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FlagKind {
+    /// The design was rejected by this node's check (`rejected by ...`).
+    Rejected,
+    /// The node passed an upstream rejection on without running (`not run: ...`).
+    PassedOn,
+    /// A warning; the result is kept (`warning: ...`, or anything else).
+    Warning,
+}
+
+impl FlagKind {
+    pub fn of(flag: &str) -> FlagKind {
+        if flag.starts_with("rejected by ") {
+            FlagKind::Rejected
+        } else if flag.starts_with("not run: ") {
+            FlagKind::PassedOn
+        } else {
+            FlagKind::Warning
+        }
+    }
+}

@@ -12,6 +12,7 @@ mod booster_guides_follow_table_a6;
 mod booster_mesh_validity;
 mod booster_settings_and_determinism;
 mod booster_volume_closed_form;
+mod cli_main_job_says_where_results_are_and_what_the_study_came_to;
 mod engine_bad_graph_files_get_clear_errors;
 mod engine_broken_pipe_is_not_an_error;
 mod engine_command_environment_is_an_allow_list_and_keyed;
