@@ -89,6 +89,9 @@ pub struct RunArgs {
     /// No progress bar.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Plan and report what would run; write nothing (works on a read-only store).
+    #[arg(long)]
+    pub dry_run: bool,
 }
 
 #[derive(Args)]

@@ -4,6 +4,7 @@ use super::output::{emit, emit_json};
 use super::{CliError, exit};
 use crate::engine::Store;
 use crate::engine::digest::Digest;
+use crate::engine::store::StoreError;
 use std::collections::HashSet;
 
 pub fn cache(a: CacheArgs) -> Result<i32, CliError> {
@@ -14,6 +15,13 @@ pub fn cache(a: CacheArgs) -> Result<i32, CliError> {
 }
 
 fn verify(root: &std::path::Path, json: bool) -> Result<i32, CliError> {
+    if !root.exists() {
+        // Verifying must not create a store where there was none.
+        return Err(StoreError::Missing {
+            path: root.to_path_buf(),
+        }
+        .into());
+    }
     let mut store = Store::open_writer(root, false, true)?;
     let mut bad_keys: Vec<(Digest, String, String)> = Vec::new();
     let mut checked_outputs = 0usize;
@@ -54,7 +62,9 @@ fn verify(root: &std::path::Path, json: bool) -> Result<i32, CliError> {
         }
     }
     let _ = store.actions.sync();
-    let corrupt = !bad_keys.is_empty() || !bad_blobs.is_empty();
+    // Anything the load had to skip or repair counts: "all intact" only with exit 0.
+    let corrupt =
+        !bad_keys.is_empty() || !bad_blobs.is_empty() || !store.actions.load_warnings.is_empty();
     if json {
         emit_json(&serde_json::json!({
             "actions": keys.len(),
@@ -88,11 +98,7 @@ fn verify(root: &std::path::Path, json: bool) -> Result<i32, CliError> {
         ));
         emit(&s);
     }
-    Ok(if corrupt || !store.actions.load_warnings.is_empty() {
-        exit::FAILED
-    } else {
-        exit::OK
-    })
+    Ok(if corrupt { exit::FAILED } else { exit::OK })
 }
 
 fn stats(root: &std::path::Path, json: bool) -> Result<i32, CliError> {

@@ -1,7 +1,8 @@
 //! The `dag` command line: one file per command; `main.rs` only calls [`main`].
 //!
 //! Exit codes: 0 success · 1 a node failed (or `cache verify` found corruption) · 2 bad
-//! usage or a refused graph file · 3 the store is locked (`--no-wait`) · 130 interrupted.
+//! usage, a refused graph file, or a refused store (missing for a read-only command, not a
+//! store, a file, not writable) · 3 the store is locked (`--no-wait`) · 130 interrupted.
 //! `dag worker` adds 2 for an unusable job directory or a stage this binary lacks, and 4
 //! for a missing or corrupt input blob (see [`crate::engine::exec::worker::WorkerExit`]).
 mod args;
@@ -52,6 +53,7 @@ impl CliError {
         match self {
             CliError::Graph(_) | CliError::Usage(_) => exit::USAGE,
             CliError::Store(crate::engine::store::StoreError::Locked { .. }) => exit::LOCKED,
+            CliError::Store(e) if e.is_refusal() => exit::USAGE,
             _ => exit::FAILED,
         }
     }

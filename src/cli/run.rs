@@ -49,6 +49,9 @@ impl Observer for Progress {
 }
 
 pub fn run(a: RunArgs) -> Result<i32, CliError> {
+    if a.dry_run {
+        return super::status::dry_run(&a.graph, &a.store.store, a.json, a.verbose);
+    }
     // A store that does not exist yet is created only once the graph file is accepted.
     let (graph, mut store) = if a.store.store.is_dir() {
         let (root, no_wait, durable) = (a.store.store.clone(), a.no_wait, !a.no_fsync);

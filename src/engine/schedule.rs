@@ -4,6 +4,13 @@
 //!
 //! It is the only writer of the action log: executors report what a job produced (outputs,
 //! log, timings, where it ran) and the scheduler turns that into the [`ActionRecord`].
+//!
+//! No node is computed forever: a result is verified right after it is recorded (inline
+//! payloads always, blob outputs of the requested nodes — those nothing downstream reads),
+//! and a producer whose output fails verification after it already executed in this run
+//! fails with the reason instead of being recomputed again. The requested nodes' outputs
+//! are verified on a cache hit too, so a corrupt final result is recomputed. A failed write
+//! to the action log stops the run: nothing more is started, and the error is reported.
 use super::digest::Digest;
 use super::dirty::DirtyReason;
 use super::exec::{Executor, Finished, InputSrc, Job, JobInputs, JobResult, LocalExecutor};
@@ -12,6 +19,7 @@ use super::key::{KeyInputs, node_key};
 use super::record::{ActionRecord, ExecutedNode, FailedNode, InputRecord, OutputRecord, RunRecord};
 use super::store::Store;
 use super::store::actions::{ActionLog, OutRef};
+use super::store::blobs::Blobs;
 use super::time::{unix_ms, utc_stamp};
 use std::collections::{HashMap, VecDeque};
 use std::sync::Arc;
@@ -231,9 +239,22 @@ pub fn run_with(
     obs: &dyn Observer,
     exec: &mut dyn Executor,
 ) -> RunReport {
+    let seq = store.next_run_seq;
+    store.next_run_seq += 1;
+    let blobs = store.blobs.clone();
     let mut s = Scheduler::new(graph, &mut store.actions, opts, cancel, obs, exec);
+    s.blobs = Some(blobs);
+    s.run_id = format!("r{seq:06}-{}", s.run_id);
     s.drive();
     s.finish()
+}
+
+/// What a cache lookup found.
+enum Lookup {
+    Hit,
+    Miss,
+    /// The entry exists but a requested output fails verification (entry dropped).
+    Corrupt(String),
 }
 
 /// The state of one run: what each node waits for, what it resolved to, what is running.
@@ -266,6 +287,10 @@ struct Scheduler<'a> {
     /// Whether the interrupt has been passed on to the executor.
     cancel_sent: bool,
     log_errors: Vec<String>,
+    /// The blobs, to verify the requested nodes' outputs (`None`: inline ones only).
+    blobs: Option<Blobs>,
+    /// Set when a write to the action log failed: nothing more is started.
+    store_broken: bool,
 }
 
 impl<'a> Scheduler<'a> {
@@ -319,6 +344,8 @@ impl<'a> Scheduler<'a> {
             running: 0,
             cancel_sent: false,
             log_errors: Vec::new(),
+            blobs: None,
+            store_broken: false,
         }
     }
 
@@ -350,7 +377,7 @@ impl<'a> Scheduler<'a> {
     /// Resolves everything that is ready: hits here, misses to the executor.
     fn resolve_ready(&mut self) {
         while let Some(i) = self.ready.pop_front() {
-            if self.cancel.load(Ordering::Relaxed) {
+            if self.cancel.load(Ordering::Relaxed) || self.store_broken {
                 break;
             }
             self.resolve(i);
@@ -362,9 +389,13 @@ impl<'a> Scheduler<'a> {
         let graph = self.graph;
         let (key, named) = key_of(graph, &self.outs, i);
         let force = forced(graph, i, &self.opts.force);
-        let corrupt = self.corrupt_reason.remove(&i);
-        if !force && corrupt.is_none() && self.cache_hit(i, &key) {
-            return;
+        let mut corrupt = self.corrupt_reason.remove(&i);
+        if !force && corrupt.is_none() {
+            match self.cache_hit(i, &key) {
+                Lookup::Hit => return,
+                Lookup::Miss => {}
+                Lookup::Corrupt(detail) => corrupt = Some(detail),
+            }
         }
         let why = if force {
             vec![DirtyReason::Forced]
@@ -389,23 +420,72 @@ impl<'a> Scheduler<'a> {
         self.submit(i, key, why, inputs);
     }
 
-    /// Resolves `i` from the action cache if `key` is there.
-    fn cache_hit(&mut self, i: NodeId, key: &Digest) -> bool {
+    /// Whether node `i` is requested: nothing in the graph reads its outputs, so no consumer
+    /// verifies them and the scheduler does.
+    fn requested(&self, i: NodeId) -> bool {
+        self.graph.dependants[i].is_empty()
+    }
+
+    /// Verifies outputs: inline payloads always, blob files when `blobs_too`.
+    fn verify(&self, outs: &[OutRef], blobs_too: bool) -> Result<(), String> {
+        for o in outs {
+            match self.actions.inline(o) {
+                Some(Ok(_)) => {}
+                Some(Err(detail)) => {
+                    return Err(format!("output {}: {detail}", o.digest.short()));
+                }
+                None if blobs_too => {
+                    if let Some(b) = &self.blobs {
+                        b.get(&o.digest).map_err(|e| e.to_string())?;
+                    }
+                }
+                None => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// Resolves `i` from the action cache if `key` is there (a requested node's outputs are
+    /// verified first; a corrupt entry is dropped).
+    fn cache_hit(&mut self, i: NodeId, key: &Digest) -> Lookup {
         let Some(e) = self.actions.get(key) else {
-            return false;
+            return Lookup::Miss;
+        };
+        if self.requested(i) {
+            let outs = e.outputs.clone();
+            if let Err(detail) = self.verify(&outs, true) {
+                self.drop_entry(key);
+                return Lookup::Corrupt(detail);
+            }
+        }
+        let Some(e) = self.actions.get(key) else {
+            return Lookup::Miss;
         };
         self.outs[i] = Some(e.outputs.clone());
         self.outcomes[i] = Some(Outcome::Cached);
         self.alias(i, key);
         self.obs.cached(&self.graph.nodes[i].path);
         self.complete(i);
-        true
+        Lookup::Hit
+    }
+
+    /// A write to the action log failed: report it and start nothing more.
+    fn log_failed(&mut self, e: impl std::fmt::Display) {
+        self.log_errors.push(e.to_string());
+        self.store_broken = true;
+    }
+
+    /// Drops an entry whose outputs are corrupt.
+    fn drop_entry(&mut self, key: &Digest) {
+        if let Err(e) = self.actions.tombstone(key) {
+            self.log_failed(e);
+        }
     }
 
     /// Records that node `i` resolved to `key` (an existing result).
     fn alias(&mut self, i: NodeId, key: &Digest) {
         if let Err(e) = self.actions.alias(&self.graph.nodes[i].path, key) {
-            self.log_errors.push(e.to_string());
+            self.log_failed(e);
         }
     }
 
@@ -532,19 +612,8 @@ impl<'a> Scheduler<'a> {
         let rec = self.action_record(&job, &done);
         let inline: Vec<Option<&[u8]>> = done.outputs.iter().map(|p| p.inline.as_deref()).collect();
         if let Err(e) = self.actions.put(&rec, &inline) {
-            for p in self.in_flight.remove(&job.key).unwrap_or_default() {
-                self.outcomes[p] = Some(Outcome::Failed {
-                    error: format!("cannot record the result: {e}"),
-                    log_tail: None,
-                });
-            }
-            let oc = Outcome::Failed {
-                error: format!("cannot record the result: {e}"),
-                log_tail: None,
-            };
-            self.obs.finished(&graph.nodes[i].path, &oc);
-            self.outcomes[i] = Some(oc);
-            return;
+            self.store_broken = true;
+            return self.fail_with_parked(job, format!("cannot record the result: {e}"));
         }
         let entry_outputs = self
             .actions
@@ -552,6 +621,13 @@ impl<'a> Scheduler<'a> {
             .expect("just written")
             .outputs
             .clone();
+        if let Err(detail) = self.verify(&entry_outputs, self.requested(i)) {
+            self.drop_entry(&job.key);
+            return self.fail_with_parked(
+                job,
+                format!("its result failed verification right after it was written: {detail}"),
+            );
+        }
         self.outs[i] = Some(entry_outputs.clone());
         for p in self.in_flight.remove(&job.key).unwrap_or_default() {
             self.outs[p] = Some(entry_outputs.clone());
@@ -568,6 +644,25 @@ impl<'a> Scheduler<'a> {
         self.obs.finished(&graph.nodes[i].path, &oc);
         self.outcomes[i] = Some(oc);
         self.complete(i);
+    }
+
+    /// Node `job.node` and the nodes parked on its key fail with `error`.
+    fn fail_with_parked(&mut self, job: Job, error: String) {
+        let graph = self.graph;
+        for p in self.in_flight.remove(&job.key).unwrap_or_default() {
+            let oc = Outcome::Failed {
+                error: format!("same work as {}: {error}", graph.nodes[job.node].path),
+                log_tail: None,
+            };
+            self.obs.finished(&graph.nodes[p].path, &oc);
+            self.outcomes[p] = Some(oc);
+        }
+        let oc = Outcome::Failed {
+            error,
+            log_tail: None,
+        };
+        self.obs.finished(&graph.nodes[job.node].path, &oc);
+        self.outcomes[job.node] = Some(oc);
     }
 
     /// A job failed: it and the nodes parked on the same key fail (not run if interrupted).
@@ -629,10 +724,23 @@ impl<'a> Scheduler<'a> {
 
     /// An input of `consumer` produced by `producer` was unreadable: drop the producer's
     /// entry, rerun it, and make `consumer` wait for it.
+    /// A producer that already executed in this run is not run again: its fresh output
+    /// failing verification means the store cannot keep it, so it fails with the reason
+    /// (and `consumer` is skipped) instead of looping.
     fn recompute(&mut self, producer: NodeId, consumer: NodeId, detail: String) {
         let (key, _) = key_of(self.graph, &self.outs, producer);
-        if let Err(e) = self.actions.tombstone(&key) {
-            self.log_errors.push(e.to_string());
+        self.drop_entry(&key);
+        if matches!(self.outcomes[producer], Some(Outcome::Executed { .. })) {
+            let oc = Outcome::Failed {
+                error: format!(
+                    "its result failed verification right after it was written (read by {}): {detail}",
+                    self.graph.nodes[consumer].path
+                ),
+                log_tail: None,
+            };
+            self.obs.finished(&self.graph.nodes[producer].path, &oc);
+            self.outcomes[producer] = Some(oc);
+            return;
         }
         let waiters = self.rerun_waiters.entry(producer).or_default();
         let first = waiters.is_empty();

@@ -24,6 +24,15 @@ const PAR_MIN: usize = 2048;
 /// Plans a run. Nodes are in topological order, so a node's producers are on lower levels
 /// (level = longest producer chain); each level is checked in parallel (700k nodes).
 pub fn plan(graph: &Graph, actions: &ActionLog) -> Vec<NodeStatus> {
+    plan_with_outputs(graph, actions).0
+}
+
+/// [`plan`], with the cache entry outputs of every fresh node (to verify the requested ones,
+/// which no consumer reads: see [`verify_requested`]).
+pub fn plan_with_outputs<'a>(
+    graph: &Graph,
+    actions: &'a ActionLog,
+) -> (Vec<NodeStatus>, Vec<Option<&'a [OutRef]>>) {
     let n = graph.nodes.len();
     let mut level = vec![0u32; n];
     for (i, node) in graph.nodes.iter().enumerate() {
@@ -55,9 +64,31 @@ pub fn plan(graph: &Graph, actions: &ActionLog) -> Vec<NodeStatus> {
             outs[i] = o;
         }
     }
-    st.into_iter()
+    let st = st
+        .into_iter()
         .map(|s| s.expect("every node is on a level"))
-        .collect()
+        .collect();
+    (st, outs)
+}
+
+/// Marks fresh requested nodes (nothing in the graph reads them) whose outputs fail
+/// `verify` as dirty with [`DirtyReason::CacheCorrupt`]: a run would recompute them.
+pub fn verify_requested(
+    graph: &Graph,
+    st: &mut [NodeStatus],
+    outs: &[Option<&[OutRef]>],
+    verify: impl Fn(&[OutRef]) -> Result<(), String>,
+) {
+    for (i, s) in st.iter_mut().enumerate() {
+        if !matches!(s, NodeStatus::Fresh) || !graph.dependants[i].is_empty() {
+            continue;
+        }
+        if let Some(o) = outs[i]
+            && let Err(detail) = verify(o)
+        {
+            *s = NodeStatus::Dirty(vec![DirtyReason::CacheCorrupt { detail }]);
+        }
+    }
 }
 
 /// Status of node `i` (and its outputs when fresh), its producers being decided.

@@ -1,8 +1,20 @@
 //! Wall-clock helpers without a date crate: unix ms and a compact UTC stamp for run ids.
 use std::time::{SystemTime, UNIX_EPOCH};
 
+/// Environment variable (testkit builds only) that fixes [`unix_ms`], to test a clock that
+/// goes backwards.
+#[cfg(any(test, feature = "testkit"))]
+pub const FAKE_CLOCK_ENV: &str = "DAG_FAKE_CLOCK_MS";
+
 /// Milliseconds since the Unix epoch.
 pub fn unix_ms() -> u64 {
+    #[cfg(any(test, feature = "testkit"))]
+    if let Some(ms) = std::env::var(FAKE_CLOCK_ENV)
+        .ok()
+        .and_then(|v| v.parse().ok())
+    {
+        return ms;
+    }
     SystemTime::now()
         .duration_since(UNIX_EPOCH)
         .map(|d| d.as_millis() as u64)

@@ -45,6 +45,8 @@ fn check(env: &Env, args: &[&str], read_one_line: bool) {
 fn broken_pipe_is_not_an_error() {
     let env = Env::new(GRAPH);
     let g = env.graph.to_str().unwrap().to_string();
+    // An empty store: `status` on a missing one warns on stderr (it may be a typo).
+    std::fs::create_dir(&env.store).unwrap();
     check(&env, &["status", &g], true);
     check(&env, &["status", &g, "--json"], false);
     check(&env, &["graph", &g, "--dot"], true);

@@ -1,7 +1,8 @@
 //! Corruption is detected, never served: a flipped byte in an output blob (outputs over 4096
 //! bytes live in `store/blobs/ab/…`) is found by `dag cache verify` and by a consumer reading
 //! it, and the producer is recomputed; a flipped byte in `actions.log` is reported at load
-//! and only the node whose frame it hit is recomputed.
+//! (naming the node and the offset), the next writer repairs the log, and only the node
+//! whose frame it hit is recomputed.
 use crate::common;
 use common::{Env, flip_byte, set};
 use std::path::PathBuf;
@@ -135,7 +136,6 @@ fn flipped_actions_log_byte_is_reported_and_only_that_node_recomputed() {
         .windows(8)
         .position(|w| w == b"node-mid")
         .expect("path in log");
-    let len_before = log.len();
     flip_byte(&env.actions_log(), at + 2);
 
     let st = env.status();
@@ -147,21 +147,24 @@ fn flipped_actions_log_byte_is_reported_and_only_that_node_recomputed() {
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{stderr}");
+    // Named by the path it still holds (damaged by the flip) and its offset.
+    let frame_at = log[..at].windows(4).rposition(|w| w == b"DAGA").unwrap();
     assert!(
-        stderr.contains("actions.log: corrupt frame at byte"),
+        stderr.contains(&format!(
+            "actions.log: corrupt frame of node `noee-mid` at byte {frame_at}"
+        )),
         "{stderr}"
     );
+    assert!(stderr.contains("actions.log: repaired"), "{stderr}");
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(common::executed(&v), set(&["node-mid"]));
     assert_eq!(v["cached"], 3);
-    // The damaged frame stays in the log (skipped), the recomputed one is appended.
-    assert!(std::fs::read(env.actions_log()).unwrap().len() > len_before);
     assert!(env.run_ok().is_empty());
-    // Until `gc` rewrites the log, verify keeps reporting the skipped frame (exit 1) ...
+    // The writer rewrote the log without the damaged frame: verify is clean at once.
     let out = env.dag(&["cache", "verify"]).output().unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stdout).contains("corrupt frame"));
-    // ... and after it the log is clean and every node still cached.
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{text}");
+    assert!(text.contains("all intact"), "{text}");
     assert!(env.dag(&["gc"]).output().unwrap().status.success());
     let out = env.dag(&["cache", "verify"]).output().unwrap();
     assert_eq!(

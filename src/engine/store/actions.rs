@@ -14,6 +14,13 @@
 //! [`ActionRecord`]), 2 = tombstone (key dropped), 3 = alias (a node path resolved to an
 //! existing key). Outputs of at most [`INLINE_MAX`] bytes live inline in the frame and are
 //! verified against their digest when read, like blobs.
+//!
+//! A failed append (a short write on a full disk, an I/O error) truncates the file back to the
+//! end of the last good frame, so the index's offsets always match the file; if even that
+//! fails the log refuses every later write of this process ([`LogError::Poisoned`]). A
+//! corrupt frame in the middle of the log is named (the node, if its path still decodes, and
+//! the byte offset) and counted in [`ActionLog::corrupt_frames`]; the next writer rewrites
+//! the log without it (see [`super::Store::open_writer`]).
 use crate::engine::digest::Digest;
 use crate::engine::fasthash::FastMap;
 use crate::engine::record::ActionRecord;
@@ -22,6 +29,45 @@ use std::fs::{File, OpenOptions};
 use std::io::{self, Write};
 use std::os::unix::fs::FileExt;
 use std::path::{Path, PathBuf};
+
+/// Why an append to the log failed.
+#[derive(Debug, thiserror::Error)]
+pub enum LogError {
+    #[error("writing {path} at byte {at} failed ({source}); truncated back to the last good frame")]
+    WriteFailed {
+        path: PathBuf,
+        at: u64,
+        source: io::Error,
+    },
+    #[error(
+        "writing {path} at byte {at} failed ({source}) and truncating it back failed too ({truncate}); no more writes to it in this run"
+    )]
+    Poisoned {
+        path: PathBuf,
+        at: u64,
+        source: io::Error,
+        truncate: io::Error,
+    },
+    #[error("{path} refuses writes after an earlier failed write could not be undone")]
+    Unusable { path: PathBuf },
+    #[error("{path} is opened read-only")]
+    ReadOnly { path: PathBuf },
+    #[error("encoding a frame for {path}: {detail}")]
+    Encode { path: PathBuf, detail: String },
+}
+
+/// Whether `path` is empty or starts like an action log (a store from before the marker).
+pub fn looks_like_log(path: &Path) -> bool {
+    let Ok(f) = File::open(path) else {
+        return false;
+    };
+    let mut head = [0u8; 4];
+    match f.read_at(&mut head, 0) {
+        Ok(0) => true,
+        Ok(4) => head == *MAGIC,
+        _ => false,
+    }
+}
 
 /// Payloads up to this size are stored inline in the action frame instead of a blob file.
 pub const INLINE_MAX: usize = 4096;
@@ -85,7 +131,22 @@ pub struct ActionLog {
     unsynced: bool,
     /// Human-readable notes about frames skipped while loading.
     pub load_warnings: Vec<String>,
+    /// Corrupt frames found (and skipped) before the end of the log while loading.
+    pub corrupt_frames: usize,
+    /// Set when a failed append could not be truncated back: no more writes.
+    poisoned: bool,
+    /// Test-only fault injection: the append with this number (1-based, counting from open)
+    /// writes half its frame and fails with "no space left".
+    #[cfg(any(test, feature = "testkit"))]
+    short_write_at: Option<u64>,
+    #[cfg(any(test, feature = "testkit"))]
+    appends: u64,
 }
+
+/// Environment variable (testkit builds only) that makes the Nth append of a writer a short
+/// write, as on a full disk: see [`ActionLog::inject_short_write`].
+#[cfg(any(test, feature = "testkit"))]
+pub const FAULT_ENV: &str = "DAG_FAULT_ACTIONS_SHORT_WRITE";
 
 fn checksum(kind: u8, body: &[u8]) -> [u8; SUM] {
     let mut h = blake3::Hasher::new();
@@ -190,13 +251,22 @@ impl ActionLog {
             by_path: FastMap::with_capacity_and_hasher(expect, Default::default()),
             unsynced: false,
             load_warnings: Vec::new(),
+            corrupt_frames: 0,
+            poisoned: false,
+            #[cfg(any(test, feature = "testkit"))]
+            short_write_at: std::env::var(FAULT_ENV).ok().and_then(|v| v.parse().ok()),
+            #[cfg(any(test, feature = "testkit"))]
+            appends: 0,
         };
         if let Some(f) = &file {
-            let good_end = log.scan(f, file_len)?;
+            let (good_end, tail_node) = log.scan(f, file_len)?;
             log.len = good_end;
             if writable && good_end < file_len {
+                let node = tail_node
+                    .map(|p| format!(", a frame of node `{p}`"))
+                    .unwrap_or_default();
                 log.load_warnings.push(format!(
-                    "actions.log: torn tail of {} bytes truncated",
+                    "actions.log: torn tail of {} bytes truncated (at byte {good_end}{node})",
                     file_len - good_end
                 ));
                 f.set_len(good_end)?;
@@ -206,8 +276,9 @@ impl ActionLog {
         Ok(log)
     }
 
-    /// Indexes every valid frame, streaming the file; returns the end of the last valid frame.
-    fn scan(&mut self, file: &File, file_len: u64) -> io::Result<u64> {
+    /// Indexes every valid frame, streaming the file; returns the end of the last valid frame
+    /// and, when a torn tail follows it, the node path that tail names (if it decodes).
+    fn scan(&mut self, file: &File, file_len: u64) -> io::Result<(u64, Option<String>)> {
         let mut w = Window {
             file,
             file_len,
@@ -237,15 +308,47 @@ impl ActionLog {
                         pos += 1;
                     }
                     if pos + min <= file_len {
+                        self.corrupt_frames += 1;
+                        let node = Self::damaged_path(&mut w, start)?
+                            .map(|p| format!("of node `{p}` "))
+                            .unwrap_or_default();
                         self.load_warnings.push(format!(
-                            "actions.log: corrupt frame at byte {start} ({} bytes) skipped; its node will be recomputed",
+                            "actions.log: corrupt frame {node}at byte {start} ({} bytes) skipped; its node will be recomputed",
                             pos - start
                         ));
                     }
                 }
             }
         }
-        Ok(good_end)
+        let tail_node = if good_end < file_len {
+            Self::damaged_path(&mut w, good_end)?
+        } else {
+            None
+        };
+        Ok((good_end, tail_node))
+    }
+
+    /// The node path a damaged frame at `pos` names, if its header and body still decode.
+    fn damaged_path(w: &mut Window<'_>, pos: u64) -> io::Result<Option<String>> {
+        if !w.fill(pos, HEADER)? || w.get(pos, 4) != MAGIC {
+            return Ok(None);
+        }
+        let head = w.get(pos, HEADER);
+        let kind = head[4];
+        let len = u32::from_le_bytes(head[5..9].try_into().expect("4 bytes")) as usize;
+        if !w.fill(pos, HEADER + len)? {
+            return Ok(None);
+        }
+        let body = w.get(pos + HEADER as u64, len);
+        Ok(match kind {
+            KIND_ACTION => postcard::from_bytes::<ActionFrame>(body)
+                .ok()
+                .map(|f| f.path.to_string()),
+            KIND_ALIAS => postcard::from_bytes::<AliasFrame>(body)
+                .ok()
+                .map(|f| f.path.to_string()),
+            _ => None,
+        })
     }
 
     /// A valid frame at `pos`: (kind, body length, end offset), checksum verified.
@@ -308,18 +411,83 @@ impl ActionLog {
         }
     }
 
-    fn append(&mut self, kind: u8, body: &[u8]) -> io::Result<()> {
+    /// Makes the `n`th append from now (1 = the next) a short write that fails with "no
+    /// space left", as on a full disk (test builds only; [`FAULT_ENV`] does the same for a
+    /// `dag` process).
+    #[cfg(any(test, feature = "testkit"))]
+    pub fn inject_short_write(&mut self, n: u64) {
+        self.short_write_at = Some(self.appends + n);
+    }
+
+    /// Writes one whole frame at the end of the file.
+    fn write_frame(&mut self, bytes: &[u8]) -> io::Result<()> {
+        #[cfg(any(test, feature = "testkit"))]
+        {
+            self.appends += 1;
+            if self.short_write_at == Some(self.appends) {
+                if let Some(f) = &mut self.file {
+                    f.write_all(&bytes[..bytes.len() / 2])?;
+                }
+                return Err(io::Error::new(
+                    io::ErrorKind::StorageFull,
+                    "no space left on device (injected short write)",
+                ));
+            }
+        }
+        match &mut self.file {
+            Some(f) => f.write_all(bytes),
+            None => Err(io::Error::other("no action log file")),
+        }
+    }
+
+    fn append(&mut self, kind: u8, body: &[u8]) -> Result<(), LogError> {
+        if !self.writable || self.file.is_none() {
+            return Err(LogError::ReadOnly {
+                path: self.path.clone(),
+            });
+        }
+        if self.poisoned {
+            return Err(LogError::Unusable {
+                path: self.path.clone(),
+            });
+        }
         let bytes = frame(kind, body);
-        let file = match &mut self.file {
-            Some(f) if self.writable => f,
-            _ => return Err(io::Error::other("action log opened read-only")),
-        };
-        file.write_all(&bytes)?;
+        let at = self.len;
+        if let Err(source) = self.write_frame(&bytes) {
+            // Part of the frame may be on disk: cut back to the last good frame so the
+            // file and the index agree (the append-mode file then writes at `at` again).
+            let cut = self.file.as_ref().map(|f| f.set_len(at));
+            return Err(match cut {
+                Some(Ok(())) => LogError::WriteFailed {
+                    path: self.path.clone(),
+                    at,
+                    source,
+                },
+                Some(Err(truncate)) => {
+                    self.poisoned = true;
+                    LogError::Poisoned {
+                        path: self.path.clone(),
+                        at,
+                        source,
+                        truncate,
+                    }
+                }
+                None => LogError::ReadOnly {
+                    path: self.path.clone(),
+                },
+            });
+        }
         self.unsynced = true;
-        let at = self.len + HEADER as u64;
         self.len += bytes.len() as u64;
-        self.apply(kind, body, at);
+        self.apply(kind, body, at + HEADER as u64);
         Ok(())
+    }
+
+    fn encode_err(&self) -> impl Fn(postcard::Error) -> LogError + '_ {
+        |e| LogError::Encode {
+            path: self.path.clone(),
+            detail: e.to_string(),
+        }
     }
 
     /// Reads `len` bytes at `off` from the log file.
@@ -334,8 +502,8 @@ impl ActionLog {
     }
 
     /// Records an executed action; payloads given as `Some` are stored inline.
-    pub fn put(&mut self, record: &ActionRecord, inline: &[Option<&[u8]>]) -> io::Result<()> {
-        let rec = postcard::to_allocvec(record).map_err(io::Error::other)?;
+    pub fn put(&mut self, record: &ActionRecord, inline: &[Option<&[u8]>]) -> Result<(), LogError> {
+        let rec = postcard::to_allocvec(record).map_err(self.encode_err())?;
         let outputs = record
             .outputs
             .iter()
@@ -351,23 +519,23 @@ impl ActionLog {
             outputs,
             record: &rec,
         })
-        .map_err(io::Error::other)?;
+        .map_err(self.encode_err())?;
         self.append(KIND_ACTION, &body)
     }
 
     /// Drops a key (its entry or outputs were found corrupt).
-    pub fn tombstone(&mut self, key: &Digest) -> io::Result<()> {
-        let body = postcard::to_allocvec(key).map_err(io::Error::other)?;
+    pub fn tombstone(&mut self, key: &Digest) -> Result<(), LogError> {
+        let body = postcard::to_allocvec(key).map_err(self.encode_err())?;
         self.append(KIND_TOMBSTONE, &body)
     }
 
     /// Remembers that `path` now resolves to `key` (a cache hit under a new path).
-    pub fn alias(&mut self, path: &str, key: &Digest) -> io::Result<()> {
+    pub fn alias(&mut self, path: &str, key: &Digest) -> Result<(), LogError> {
         if self.by_path.get(path) == Some(key) {
             return Ok(());
         }
         let body =
-            postcard::to_allocvec(&AliasFrame { key: *key, path }).map_err(io::Error::other)?;
+            postcard::to_allocvec(&AliasFrame { key: *key, path }).map_err(self.encode_err())?;
         self.append(KIND_ALIAS, &body)
     }
 
@@ -500,5 +668,70 @@ impl ActionLog {
         super::atomic::write_atomic(&root.join("tmp"), &self.path, &out, true)?;
         *self = ActionLog::open(root, true)?;
         Ok((kept, dropped))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key(n: u8) -> Digest {
+        Digest::of(&[n])
+    }
+
+    /// A short write (disk full) is cut back: the file ends at the last good frame, the next
+    /// append lands where the index says, and a reload sees no torn or corrupt frame.
+    #[test]
+    fn short_write_is_truncated_back_to_the_last_good_frame() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut log = ActionLog::open(dir.path(), true).unwrap();
+        log.alias("a", &key(1)).unwrap();
+        let good = log.bytes() as u64;
+        log.inject_short_write(1);
+        let err = log.alias("b", &key(2)).unwrap_err();
+        assert!(
+            matches!(err, LogError::WriteFailed { at, .. } if at == good),
+            "{err}"
+        );
+        assert!(err.to_string().contains("actions.log"), "{err}");
+        let on_disk = std::fs::metadata(dir.path().join("actions.log"))
+            .unwrap()
+            .len();
+        assert_eq!(on_disk, good, "the half frame was left in the file");
+        log.alias("c", &key(3)).unwrap();
+        assert_eq!(
+            std::fs::metadata(dir.path().join("actions.log"))
+                .unwrap()
+                .len(),
+            log.bytes() as u64
+        );
+        drop(log);
+        let log = ActionLog::open(dir.path(), true).unwrap();
+        assert!(log.load_warnings.is_empty(), "{:?}", log.load_warnings);
+        assert_eq!(log.key_for_path("a"), Some(key(1)));
+        assert_eq!(log.key_for_path("b"), None);
+        assert_eq!(log.key_for_path("c"), Some(key(3)));
+    }
+
+    /// A read-only log refuses appends with an error naming the file.
+    #[test]
+    fn read_only_log_refuses_appends() {
+        let dir = tempfile::tempdir().unwrap();
+        ActionLog::open(dir.path(), true).unwrap();
+        let mut log = ActionLog::open(dir.path(), false).unwrap();
+        let err = log.alias("a", &key(1)).unwrap_err();
+        assert!(matches!(err, LogError::ReadOnly { .. }), "{err}");
+    }
+
+    #[test]
+    fn looks_like_log_accepts_empty_and_framed_files_only() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("actions.log");
+        std::fs::write(&p, b"").unwrap();
+        assert!(looks_like_log(&p));
+        std::fs::write(&p, b"hello").unwrap();
+        assert!(!looks_like_log(&p));
+        std::fs::write(&p, frame(KIND_TOMBSTONE, b"x")).unwrap();
+        assert!(looks_like_log(&p));
     }
 }

@@ -1,6 +1,8 @@
 //! Content-addressed blob files, sharded `blobs/ab/cdef…` by payload digest, in the envelope
 //! of [`crate::engine::codec`]. Every read verifies; a corrupt blob is reported, and removed
-//! when the reader holds the store lock.
+//! when the reader holds the store lock. Writing a blob that already exists verifies the
+//! existing file and atomically replaces it when it is corrupt (or something else, such as
+//! a directory, stands in its place), so a recomputed result always repairs its blob.
 use super::atomic::write_atomic;
 use crate::engine::codec::{envelope, open_envelope};
 use crate::engine::digest::Digest;
@@ -60,11 +62,21 @@ impl Blobs {
         self.dir.join(&h[..2]).join(&h[2..])
     }
 
-    /// Stores a payload (no-op if a blob with this digest already exists).
+    /// Stores a payload. Nothing is written when an intact blob with this digest exists; a
+    /// corrupt one is replaced atomically, a directory or other non-file in its place removed.
     pub fn put(&self, payload: &[u8], d: &Digest) -> io::Result<()> {
         let path = self.path(d);
-        if path.exists() {
-            return Ok(());
+        match std::fs::symlink_metadata(&path) {
+            Ok(m) if m.is_file() => {
+                if std::fs::read(&path).is_ok_and(|b| open_envelope(&b, d).is_ok()) {
+                    return Ok(());
+                }
+                // Corrupt: the rename below replaces it in one step.
+            }
+            Ok(m) if m.is_dir() => std::fs::remove_dir_all(&path)?,
+            Ok(_) => std::fs::remove_file(&path)?,
+            Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+            Err(e) => return Err(e),
         }
         write_atomic(&self.tmp, &path, &envelope(payload, d), self.durable)
     }
@@ -76,6 +88,12 @@ impl Blobs {
             Ok(b) => b,
             Err(e) if e.kind() == io::ErrorKind::NotFound => {
                 return Err(BlobError::Missing { digest: d.hex() });
+            }
+            Err(_) if path.is_dir() => {
+                return Err(BlobError::Corrupt {
+                    digest: d.hex(),
+                    detail: "a directory stands where its file should be".into(),
+                });
             }
             Err(e) => {
                 return Err(BlobError::Io {
@@ -120,5 +138,67 @@ impl Blobs {
     /// Deletes a blob file.
     pub fn remove(&self, d: &Digest) -> io::Result<()> {
         std::fs::remove_file(self.path(d))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn store() -> (tempfile::TempDir, Blobs) {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir_all(dir.path().join("tmp")).unwrap();
+        let b = Blobs::new(dir.path(), false);
+        (dir, b)
+    }
+
+    #[test]
+    fn get_of_an_absent_blob_is_missing_and_of_a_present_one_is_its_payload() {
+        let (_dir, b) = store();
+        let d = Digest::of(b"payload");
+        assert!(matches!(b.get(&d), Err(BlobError::Missing { digest }) if digest == d.hex()));
+        b.put(b"payload", &d).unwrap();
+        assert_eq!(b.get(&d).unwrap(), b"payload");
+        b.remove(&d).unwrap();
+        assert!(matches!(b.get(&d), Err(BlobError::Missing { .. })));
+    }
+
+    #[test]
+    fn put_replaces_a_corrupt_blob_and_a_directory_in_its_place() {
+        let (_dir, b) = store();
+        let d = Digest::of(b"payload");
+        b.put(b"payload", &d).unwrap();
+        let mut bytes = std::fs::read(b.path(&d)).unwrap();
+        let last = bytes.len() - 1;
+        bytes[last] ^= 1;
+        std::fs::write(b.path(&d), &bytes).unwrap();
+        assert!(matches!(b.get(&d), Err(BlobError::Corrupt { .. })));
+        // The writer removed it on read; corrupt it again and put over it.
+        std::fs::write(b.path(&d), &bytes).unwrap();
+        b.put(b"payload", &d).unwrap();
+        assert_eq!(b.get(&d).unwrap(), b"payload");
+        std::fs::remove_file(b.path(&d)).unwrap();
+        std::fs::create_dir_all(b.path(&d).join("x")).unwrap();
+        assert!(matches!(b.get(&d), Err(BlobError::Corrupt { .. })));
+        b.put(b"payload", &d).unwrap();
+        assert_eq!(b.get(&d).unwrap(), b"payload");
+        // An intact blob is left alone (same inode).
+        let before = std::fs::metadata(b.path(&d)).unwrap();
+        b.put(b"payload", &d).unwrap();
+        let after = std::fs::metadata(b.path(&d)).unwrap();
+        use std::os::unix::fs::MetadataExt;
+        assert_eq!(before.ino(), after.ino());
+    }
+
+    #[test]
+    fn a_reader_reports_a_corrupt_blob_without_removing_it() {
+        let (dir, b) = store();
+        let d = Digest::of(b"payload");
+        b.put(b"payload", &d).unwrap();
+        std::fs::write(b.path(&d), b"junk").unwrap();
+        let r = Blobs::read_only(dir.path());
+        assert!(matches!(r.get(&d), Err(BlobError::Corrupt { .. })));
+        assert!(b.path(&d).exists());
+        assert_eq!(b.list().len(), 1);
     }
 }
