@@ -3,6 +3,7 @@
 #
 #   scripts/mutants.sh                      # every file below
 #   scripts/mutants.sh src/engine/store/blobs.rs   # just these files
+#   MUTANTS_ARGS="--re Blobs::get --baseline skip" scripts/mutants.sh src/engine/store/blobs.rs
 #
 # Runs `cargo mutants` (installed with `cargo install cargo-mutants` if missing) with the
 # release test command the project uses, in place (no copy of the 1 GB target dir), so do
@@ -27,5 +28,5 @@ done
 
 # --in-place: reuse target/ (a fresh copy rebuilds everything for every run).
 # The timeout catches mutants that make a run loop (a hang is reported as "timeout").
-exec cargo mutants --in-place --profile release --timeout 600 \
-    "${args[@]}" -- --release
+# -C --release: build and test in release, as `cargo test --release` (the project's test command).
+exec cargo mutants --in-place -C --release --timeout 600 "${args[@]}" ${MUTANTS_ARGS:-}
