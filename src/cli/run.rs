@@ -94,6 +94,9 @@ fn study_summary(graph: &Graph, store: &Store) -> String {
 }
 
 pub fn run(a: RunArgs) -> Result<i32, CliError> {
+    if a.dry_run {
+        return super::status::dry_run(&a.graph, &a.store.store, a.json, a.verbose);
+    }
     // A store that does not exist yet is created only once the graph file is accepted.
     let (graph, mut store) = if a.store.store.is_dir() {
         let (root, no_wait, durable) = (a.store.store.clone(), a.no_wait, !a.no_fsync);
