@@ -107,3 +107,13 @@ fn a_missing_store_is_named_by_read_only_commands_and_not_created() {
     }
     assert!(!env.dir.path().join("typo").exists());
 }
+
+/// A repository's empty default store (`cache/` holding only `.gitkeep`) is a new store.
+#[test]
+fn a_directory_holding_only_a_gitkeep_becomes_a_store() {
+    let env = Env::new("[[node]]\npath = \"a\"\nstage = \"text\"\nparams = { text = \"x\" }\n");
+    std::fs::create_dir_all(&env.store).unwrap();
+    std::fs::write(env.store.join(".gitkeep"), "").unwrap();
+    assert_eq!(env.run_ok().len(), 1);
+    assert!(env.store.join(".gitkeep").exists());
+}

@@ -131,7 +131,8 @@ fn check_root(root: &Path, create: bool) -> Result<(), StoreError> {
     let mut foreign = Vec::new();
     for e in entries.flatten() {
         let name = e.file_name().to_string_lossy().to_string();
-        if !STORE_NAMES.contains(&name.as_str()) {
+        // `.gitkeep`/`.gitignore` keep an empty default store in a repository.
+        if !STORE_NAMES.contains(&name.as_str()) && !KEEP_FILES.contains(&name.as_str()) {
             foreign.push(name);
         }
     }
@@ -164,6 +165,9 @@ fn write_marker(root: &Path) -> Result<(), StoreError> {
     std::fs::write(&tmp, marker_text()).map_err(write_err(marker.clone()))?;
     std::fs::rename(&tmp, &marker).map_err(write_err(marker))
 }
+
+/// Files a repository may keep in an otherwise empty store directory.
+const KEEP_FILES: &[&str] = &[".gitkeep", ".gitignore"];
 
 /// The sequence number of a run id (`r<seq>-…`); ids from before sequence numbers have none.
 pub fn run_seq(id: &str) -> Option<u64> {
