@@ -95,7 +95,8 @@ pub struct Sample;
 
 impl DomainStage for Sample {
     const NAME: &'static str = "sample";
-    const VERSION: u32 = 1;
+    // 2: Appendix B fits A6/A7 re-derived, lap windows as 2-D regions (issue 9).
+    const VERSION: u32 = 2;
     const DESCRIBE: &'static str = "step 1: maximin design over Table II + anchor + posture, Appendix B rules; one output per design";
     const INPUTS: &'static [&'static str] = &[];
     const OUTPUTS: &'static [&'static str] = &["table"];

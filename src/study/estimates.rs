@@ -1,12 +1,15 @@
 //! Every estimated number of the study module, in one overridable place. Appendix B's
-//! figures (A1-A7) are not in the text, so each fit is a linear map of the independent
-//! parameter's Table II range onto the dependent one's and each window is a Table II box;
-//! a graph file overrides any field (`[study.rules]` table, `RuleSettings`).
+//! figures (A1-A7) are not in the text, so each fit is a line argued from the text and Table
+//! II (slope, sign, band: see each field) that stays inside the recorded ranges over the
+//! independent's range, and each lap guide window is a set of convex 2-D regions argued
+//! from Appendix B's words; a graph file overrides any field (`rules` table of the `sample`
+//! node, `RuleSettings`).
 
 use serde::{Deserialize, Serialize};
 
 use super::error::StudyError;
 use super::params::{Interval, check_interval, table_ii};
+use super::window::{LapRegion, LapWindow, is_convex};
 
 /// A straight line `dependent = intercept + slope * independent` (units of the two fields).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -29,54 +32,28 @@ impl LinearFit {
         }
     }
 
+    /// The decreasing line through `(a.min, b.max)` and `(a.max, b.min)`: maps range `a`
+    /// onto range `b` with a negative sign.
+    pub fn range_map_decreasing(a: Interval, b: Interval) -> Self {
+        let slope = -b.width() / a.width();
+        LinearFit {
+            intercept: b.max - slope * a.min,
+            slope,
+        }
+    }
+
+    /// True if the line stays inside `b` (within 1e-9) over the whole of `a`: it "passes
+    /// through the recorded ranges".
+    pub fn stays_inside(&self, a: Interval, b: Interval) -> bool {
+        [a.min, a.max]
+            .iter()
+            .all(|&x| self.eval(x) >= b.min - 1e-9 && self.eval(x) <= b.max + 1e-9)
+    }
+
     /// The fitted dependent value at `x`.
     pub fn eval(&self, x: f64) -> f64 {
         self.intercept + self.slope * x
     }
-}
-
-/// A rectangular lap guide position window in the seatpan frame (mm).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PositionWindow {
-    /// Anterior/posterior range, mm.
-    pub x_mm: Interval,
-    /// Superior/inferior range, mm.
-    pub z_mm: Interval,
-}
-
-/// A position window with one angle range (narrow lap guide).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AngledWindow {
-    /// Anterior/posterior range, mm.
-    pub x_mm: Interval,
-    /// Superior/inferior range, mm.
-    pub z_mm: Interval,
-    /// Guide angle range, deg.
-    pub angle_deg: Interval,
-}
-
-/// The wide lap guide window, split in three regions with their own angle ranges
-/// (Appendix B): aft (`x <= aft_max_x_mm`), forward-low (`x > aft_max_x_mm`,
-/// `z <= forward_low_max_z_mm`), forward-high (the rest).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct WideWindow {
-    /// Anterior/posterior range of the whole window, mm.
-    pub x_mm: Interval,
-    /// Superior/inferior range of the whole window, mm.
-    pub z_mm: Interval,
-    /// Boundary between the aft region and the two forward regions, mm.
-    pub aft_max_x_mm: f64,
-    /// Boundary between forward-low and forward-high, mm.
-    pub forward_low_max_z_mm: f64,
-    /// Angle range in the aft region (more vertical), deg.
-    pub aft_angle_deg: Interval,
-    /// Angle range in the forward-low region (more horizontal), deg.
-    pub forward_low_angle_deg: Interval,
-    /// Angle range in the forward-high region, deg.
-    pub forward_high_angle_deg: Interval,
 }
 
 /// The shoulder guide window for full boosters in the seatback frame (mm).
@@ -109,35 +86,74 @@ pub struct RuleSettings {
     /// Half-width of the band around the A5 line, mm; 0 = on the line, as Appendix B says
     /// ("generated along the line of best fit ... rather than sampled with additional noise").
     pub seatback_depth_300_band_mm: f64,
-    /// Estimate: Fig. A6 not in text; linear map of Table II total cushion length onto Table
-    /// II cushion length 1 (then length 2 = total - length 1 lands in 100.8-117.5 mm).
+    /// Estimate: Fig. A6 not in text. Cushion length 1 on total cushion length, positive:
+    /// the line that splits the total's excess over `l1.min + l2.min` between the segments in
+    /// proportion to their Table II widths (slope 181.1 / (181.1 + 175.7) = 0.508, intercept
+    /// 107.1 - 0.508 x 141.4 = 35.3 mm). It stays inside both segments' ranges over the whole
+    /// total range (length 1 140.9-241.3 mm, length 2 67.1-164.4 mm). The old "range onto
+    /// range" line (slope 0.916) forced length 2 = total - length 1 into 100.8-117.5 mm, a
+    /// sliver of Table II's 34.3-210.0.
     pub cushion_length_1_fit: LinearFit,
-    /// Half-width of the band around the A6 line, mm; 0 = on the line (Appendix B).
+    /// Estimate: half-width of the band around the A6 line, mm; 45 mm. Appendix B places
+    /// length 1 on the line without noise, but Table II records length 1 over 181.1 mm and
+    /// length 2 over 175.7 mm with their sum (the total) over only 197.8 mm: a noiseless line
+    /// cannot reproduce both ranges, so the sample's residuals about the A6 line must be wide.
+    /// 45 mm is the largest distance from the line's ends to Table II's segment extremes
+    /// (241.3 -> 288.2 is 46.9, 67.1 -> 34.3 is 32.8, 164.4 -> 210.0 is 45.6), so both segments
+    /// reach (nearly) their recorded extremes.
     pub cushion_length_1_band_mm: f64,
-    /// Estimate: Fig. A7 not in text; linear map of Table II cushion angle 1 onto Table II
-    /// cushion angle 2 (sign of the relation unknown; taken positive).
+    /// Estimate: Fig. A7 not in text. Cushion angle 2 on cushion angle 1, negative: the line
+    /// through (55.8, 105.2) and (84.6, 54.7) deg (slope -1.75), mapping Table II's angle 1
+    /// range onto angle 2's. Sign argued from the geometry: a seatpan that rises steeply from
+    /// the bight (small angle 1) ends in a falling front segment, a near-level one in a raised
+    /// front lip; with the positive sign every angle 1 above ~76 deg sent the front segment
+    /// into the bench (76 % of all rejections), which boosters that rest on the bench and a
+    /// generation the paper calls "robust across the parameters" cannot have. The slope's
+    /// magnitude is fixed by the ranges: with no band (Appendix B) only |slope| = 1.75 lets
+    /// angle 2 reach its whole Table II range.
     pub cushion_angle_2_fit: LinearFit,
     /// Half-width of the band around the A7 line, deg; 0 = on the line (Appendix B).
     pub cushion_angle_2_band_deg: f64,
-    /// Estimate: Fig. A3 not in text; wide window = Table II x/z box split at x = 100 mm and
-    /// z = 40 mm; aft angles 40-100.6 deg (more vertical), forward-low -8.7-50 deg (more
-    /// horizontal), forward-high 10-80 deg.
-    pub lap_wide: WideWindow,
-    /// Estimate: Fig. A3 not in text; narrow window = Table II x/z box and angle range.
-    pub lap_narrow: AngledWindow,
-    /// Estimate: Fig. A3 not in text; slipring (fixed, flexible) window = Table II x/z box.
-    pub lap_slipring: PositionWindow,
+    /// Estimate: Fig. A3 not in text. The wide lap guide window: the band between the lines
+    /// (20.6, 10.0)-(206.4, -3.9) and (20.6, 87.2)-(206.4, 45.0) mm (seatpan frame), which
+    /// keeps Table II's extremes of #16 and #17 (x 20.6-206.4, z -3.9-87.2) but couples them:
+    /// guides sit high in the aft region and low forward (Appendix B names an "aft region"
+    /// and a "low, forward area"), so the implausible box corner x 206 mm, z 87 mm is out.
+    /// Three regions (Appendix B): aft x <= 95 mm, angles 40-100.6 deg ("more vertical");
+    /// forward-low below the band's mid-line, -8.7-50 deg ("more horizontal"); forward-high
+    /// above it, 10-80 deg.
+    pub lap_wide: LapWindow,
+    /// Estimate: Fig. A3 not in text. The narrow guide window (three boosters of the sample,
+    /// large highbacks): the middle of the wide band, (40, 15), (160, 2), (160, 45), (40, 75)
+    /// mm, with Table II's whole angle range.
+    pub lap_narrow: LapWindow,
+    /// Estimate: Fig. A3 not in text. The slipring (fixed, flexible) window (backless travel
+    /// boosters, guides at the hip close to the cushion top): the lower half of the wide
+    /// band, (20.6, 10.0), (206.4, -3.9), (206.4, 30.0), (20.6, 50.0) mm; no angle (Appendix
+    /// B: "the slipring window does not have an angle range defined"), stored `[0, 0]`.
+    pub lap_slipring: LapWindow,
     /// Estimate: Fig. A4 not in text; full-booster shoulder window = Table II x/y box.
     pub shoulder_full: ShoulderWindow,
+}
+
+fn region(name: &str, polygon_xz_mm: &[[f64; 2]], angle_deg: Interval) -> LapRegion {
+    LapRegion {
+        name: name.to_string(),
+        polygon_xz_mm: polygon_xz_mm.to_vec(),
+        angle_deg,
+    }
 }
 
 impl Default for RuleSettings {
     fn default() -> Self {
         use table_ii::*;
-        let lap_box = PositionWindow {
-            x_mm: LAP_GUIDE_X_MM,
-            z_mm: LAP_GUIDE_Z_MM,
-        };
+        let (l1, l2) = (CUSHION_LENGTH_1_MM, CUSHION_LENGTH_2_MM);
+        let split = l1.width() / (l1.width() + l2.width());
+        // Wide band corners (estimates, see `lap_wide`): aft split at x = 95 mm, where the
+        // band runs from z 4.4 to 70.3 mm (mid-line 37.4); the forward end's mid-line is 20.6.
+        let (x0, x1, xs) = (LAP_GUIDE_X_MM.min, LAP_GUIDE_X_MM.max, 95.0);
+        let (z0, z1) = (LAP_GUIDE_Z_MM.min, LAP_GUIDE_Z_MM.max);
+        let no_angle = Interval::new(0.0, 0.0);
         RuleSettings {
             cushion_depth_full_fit: LinearFit::range_map(
                 SEATBACK_DEPTH_BIGHT_MM,
@@ -150,28 +166,49 @@ impl Default for RuleSettings {
                 SEATBACK_DEPTH_300_MM,
             ),
             seatback_depth_300_band_mm: 0.0,
-            cushion_length_1_fit: LinearFit::range_map(
-                TOTAL_CUSHION_LENGTH_MM,
-                CUSHION_LENGTH_1_MM,
+            cushion_length_1_fit: LinearFit {
+                intercept: l1.min - split * (l1.min + l2.min),
+                slope: split,
+            },
+            cushion_length_1_band_mm: 45.0,
+            cushion_angle_2_fit: LinearFit::range_map_decreasing(
+                CUSHION_ANGLE_1_DEG,
+                CUSHION_ANGLE_2_DEG,
             ),
-            cushion_length_1_band_mm: 0.0,
-            cushion_angle_2_fit: LinearFit::range_map(CUSHION_ANGLE_1_DEG, CUSHION_ANGLE_2_DEG),
             cushion_angle_2_band_deg: 0.0,
-            lap_wide: WideWindow {
-                x_mm: LAP_GUIDE_X_MM,
-                z_mm: LAP_GUIDE_Z_MM,
-                aft_max_x_mm: 100.0,
-                forward_low_max_z_mm: 40.0,
-                aft_angle_deg: Interval::new(40.0, LAP_GUIDE_ANGLE_DEG.max),
-                forward_low_angle_deg: Interval::new(LAP_GUIDE_ANGLE_DEG.min, 50.0),
-                forward_high_angle_deg: Interval::new(10.0, 80.0),
+            lap_wide: LapWindow {
+                regions: vec![
+                    region(
+                        "aft",
+                        &[[x0, 10.0], [xs, 4.4], [xs, 70.3], [x0, z1]],
+                        Interval::new(40.0, LAP_GUIDE_ANGLE_DEG.max),
+                    ),
+                    region(
+                        "forward-low",
+                        &[[xs, 4.4], [x1, z0], [x1, 20.6], [xs, 37.4]],
+                        Interval::new(LAP_GUIDE_ANGLE_DEG.min, 50.0),
+                    ),
+                    region(
+                        "forward-high",
+                        &[[xs, 37.4], [x1, 20.6], [x1, 45.0], [xs, 70.3]],
+                        Interval::new(10.0, 80.0),
+                    ),
+                ],
             },
-            lap_narrow: AngledWindow {
-                x_mm: LAP_GUIDE_X_MM,
-                z_mm: LAP_GUIDE_Z_MM,
-                angle_deg: LAP_GUIDE_ANGLE_DEG,
+            lap_narrow: LapWindow {
+                regions: vec![region(
+                    "narrow",
+                    &[[40.0, 15.0], [160.0, 2.0], [160.0, 45.0], [40.0, 75.0]],
+                    LAP_GUIDE_ANGLE_DEG,
+                )],
             },
-            lap_slipring: lap_box,
+            lap_slipring: LapWindow {
+                regions: vec![region(
+                    "slipring",
+                    &[[x0, 10.0], [x1, z0], [x1, 30.0], [x0, 50.0]],
+                    no_angle,
+                )],
+            },
             shoulder_full: ShoulderWindow {
                 x_mm: SHOULDER_GUIDE_X_MM,
                 y_mm: SHOULDER_GUIDE_Y_MM,
@@ -228,42 +265,52 @@ impl RuleSettings {
         )?;
         check_band("cushion_length_1_band_mm", self.cushion_length_1_band_mm)?;
         check_band("cushion_angle_2_band_deg", self.cushion_angle_2_band_deg)?;
-        let w = &self.lap_wide;
-        let n = &self.lap_narrow;
-        let s = &self.lap_slipring;
         let sh = &self.shoulder_full;
-        let windows: [(&str, &Interval, (f64, f64)); 13] = [
+        let windows: [(&str, &Interval, (f64, f64)); 3] = [
             (
                 "cushion_depth_backless_mm",
                 &self.cushion_depth_backless_mm,
                 (0.0, 1000.0),
             ),
-            ("lap_wide.x_mm", &w.x_mm, POS),
-            ("lap_wide.z_mm", &w.z_mm, POS),
-            ("lap_wide.aft_angle_deg", &w.aft_angle_deg, ANG),
-            (
-                "lap_wide.forward_low_angle_deg",
-                &w.forward_low_angle_deg,
-                ANG,
-            ),
-            (
-                "lap_wide.forward_high_angle_deg",
-                &w.forward_high_angle_deg,
-                ANG,
-            ),
-            ("lap_narrow.x_mm", &n.x_mm, POS),
-            ("lap_narrow.z_mm", &n.z_mm, POS),
-            ("lap_narrow.angle_deg", &n.angle_deg, ANG),
-            ("lap_slipring.x_mm", &s.x_mm, POS),
-            ("lap_slipring.z_mm", &s.z_mm, POS),
             ("shoulder_full.x_mm", &sh.x_mm, POS),
             ("shoulder_full.y_mm", &sh.y_mm, (0.0, 1000.0)),
         ];
         for (name, iv, (lo, hi)) in windows {
             check_interval(name, iv, lo, hi)?;
         }
-        check_finite("lap_wide.aft_max_x_mm", w.aft_max_x_mm)?;
-        check_finite("lap_wide.forward_low_max_z_mm", w.forward_low_max_z_mm)?;
+        for (name, w) in [
+            ("lap_wide", &self.lap_wide),
+            ("lap_narrow", &self.lap_narrow),
+            ("lap_slipring", &self.lap_slipring),
+        ] {
+            if w.regions.is_empty() {
+                return Err(StudyError::BadRule {
+                    parameter: format!("{name}.regions"),
+                    value: 0.0,
+                    reason: "a window needs at least one region".to_string(),
+                });
+            }
+            for (k, r) in w.regions.iter().enumerate() {
+                let at = format!("{name}.regions[{k}]");
+                check_interval(&format!("{at}.angle_deg"), &r.angle_deg, ANG.0, ANG.1)?;
+                if r.polygon_xz_mm.iter().flatten().any(|v| v.abs() > POS.1) {
+                    return Err(StudyError::BadRule {
+                        parameter: format!("{at}.polygon_xz_mm"),
+                        value: f64::NAN,
+                        reason: format!("vertices must lie within +/-{} mm", POS.1),
+                    });
+                }
+                if !is_convex(&r.polygon_xz_mm) {
+                    return Err(StudyError::BadRule {
+                        parameter: format!("{at}.polygon_xz_mm"),
+                        value: r.polygon_xz_mm.len() as f64,
+                        reason: "must be a convex polygon of >= 3 finite vertices with \
+                                 non-zero area"
+                            .to_string(),
+                    });
+                }
+            }
+        }
         Ok(())
     }
 }
@@ -280,6 +327,52 @@ mod tests {
     }
 
     #[test]
+    fn default_fits_pass_through_the_recorded_ranges() {
+        use table_ii::*;
+        let r = RuleSettings::default();
+        let fits = [
+            (
+                &r.cushion_depth_full_fit,
+                SEATBACK_DEPTH_BIGHT_MM,
+                CUSHION_DEPTH_BIGHT_MM,
+            ),
+            (
+                &r.seatback_depth_300_fit,
+                SEATBACK_DEPTH_BIGHT_MM,
+                SEATBACK_DEPTH_300_MM,
+            ),
+            (
+                &r.cushion_length_1_fit,
+                TOTAL_CUSHION_LENGTH_MM,
+                CUSHION_LENGTH_1_MM,
+            ),
+            (
+                &r.cushion_angle_2_fit,
+                CUSHION_ANGLE_1_DEG,
+                CUSHION_ANGLE_2_DEG,
+            ),
+        ];
+        for (fit, a, b) in fits {
+            assert!(fit.stays_inside(a, b), "{fit:?}");
+        }
+        // Length 2 = total - length 1 on the A6 line stays inside its range too.
+        let rest = LinearFit {
+            intercept: -r.cushion_length_1_fit.intercept,
+            slope: 1.0 - r.cushion_length_1_fit.slope,
+        };
+        assert!(rest.stays_inside(TOTAL_CUSHION_LENGTH_MM, CUSHION_LENGTH_2_MM));
+        assert!(r.cushion_angle_2_fit.slope < 0.0);
+    }
+
+    #[test]
+    fn a_concave_region_is_refused() {
+        let mut r = RuleSettings::default();
+        r.lap_wide.regions[0].polygon_xz_mm = vec![[0.0, 0.0], [1.0, 0.0], [0.2, 0.2], [0.0, 1.0]];
+        let e = r.validate().unwrap_err().to_string();
+        assert!(e.contains("lap_wide.regions[0].polygon_xz_mm"), "{e}");
+    }
+
+    #[test]
     fn default_rules_are_valid_and_roundtrip_through_toml() {
         let r = RuleSettings::default();
         r.validate().unwrap();
@@ -292,6 +385,7 @@ mod tests {
     fn one_field_override_keeps_other_defaults() {
         let r: RuleSettings = toml::from_str("seatback_depth_300_band_mm = 5.0").unwrap();
         assert_eq!(r.seatback_depth_300_band_mm, 5.0);
+        assert_eq!(r.lap_narrow, RuleSettings::default().lap_narrow);
         assert_eq!(r.lap_wide, RuleSettings::default().lap_wide);
     }
 }

@@ -21,17 +21,17 @@ mod phi_p;
 mod rules;
 mod sampler;
 mod unit;
+mod window;
 
 pub use error::StudyError;
-pub use estimates::{
-    AngledWindow, LinearFit, PositionWindow, RuleSettings, ShoulderWindow, WideWindow,
-};
+pub use estimates::{LinearFit, RuleSettings, ShoulderWindow};
 pub use lhs::{latin_hypercube, random_lhs};
 pub use params::{Design, Interval, LapAnchor, ParamSpace, Posture, table_ii};
 pub use phi_p::{Metric, distance, min_distance, phi_p};
-pub use rules::{Realizer, WideRegion, realize, wide_angle_range, wide_region};
+pub use rules::{Realizer, realize};
 pub use sampler::{SamplerSettings, resample, sample};
 pub use unit::{ActiveMask, ContinuousCoord, LevelCoord, UnitPoint};
+pub use window::{LapRegion, LapWindow, ResolvedWindow};
 
 /// The study stage's entry point: sample `n` points (keeping `existing` as the first ones)
 /// and realise each as a `Design` numbered by its position.

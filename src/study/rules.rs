@@ -7,41 +7,11 @@
 //! which cushion length 1 on its line and length 2 = total - length 1 both fit their ranges.
 
 use super::error::StudyError;
-use super::estimates::{LinearFit, RuleSettings, WideWindow};
+use super::estimates::{LinearFit, RuleSettings};
 use super::params::{Design, Interval, ParamSpace};
 use super::unit::{ActiveMask, ContinuousCoord as C, LevelCoord as L, UnitPoint, check_point};
+use super::window::{LapWindow, ResolvedWindow};
 use crate::booster::{BoosterSpec, BoosterType, LapGuide, ShoulderGuide};
-
-/// The three regions of the wide lap guide window (Appendix B, Fig. A3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum WideRegion {
-    /// `x <= aft_max_x_mm`: more vertical guides.
-    Aft,
-    /// Forward of the split and `z <= forward_low_max_z_mm`: more horizontal guides.
-    ForwardLow,
-    /// Forward of the split and above it.
-    ForwardHigh,
-}
-
-/// The wide-window region containing seatpan-frame position `(x_mm, z_mm)`.
-pub fn wide_region(w: &WideWindow, x_mm: f64, z_mm: f64) -> WideRegion {
-    if x_mm <= w.aft_max_x_mm {
-        WideRegion::Aft
-    } else if z_mm <= w.forward_low_max_z_mm {
-        WideRegion::ForwardLow
-    } else {
-        WideRegion::ForwardHigh
-    }
-}
-
-/// The angle range (deg) the rules give a wide guide in `region`.
-pub fn wide_angle_range(w: &WideWindow, region: WideRegion) -> Interval {
-    match region {
-        WideRegion::Aft => w.aft_angle_deg,
-        WideRegion::ForwardLow => w.forward_low_angle_deg,
-        WideRegion::ForwardHigh => w.forward_high_angle_deg,
-    }
-}
 
 /// The set of independent values `x` for which `fit(x) +/- band` meets `dep`
 /// (`None` if empty; bounds may be infinite).
@@ -88,9 +58,10 @@ pub struct Realizer {
     cushion_depth_backless: Interval,
     total_cushion_length: Interval,
     cushion_angle_1: Interval,
-    lap_wide: (Interval, Interval),
-    lap_narrow: (Interval, Interval, Interval),
-    lap_slipring: (Interval, Interval),
+    /// Lap windows clipped to the space's x/z box (`None` if the type is not sampled).
+    lap_wide: Option<ResolvedWindow>,
+    lap_narrow: Option<ResolvedWindow>,
+    lap_slipring: Option<ResolvedWindow>,
     shoulder_full: (Interval, Interval),
     level_counts: [usize; L::COUNT],
 }
@@ -204,89 +175,45 @@ impl Realizer {
                     "the rule window does not meet the space's range",
                 )),
             };
-        let wide = &r.lap_wide;
-        let need_wide = need(LapGuide::Wide);
-        let lap_wide = (
-            clip(
-                "lap_guide_x_mm (wide window)",
-                need_wide,
-                &wide.x_mm,
-                &s.lap_guide_x_mm,
-            )?,
-            clip(
-                "lap_guide_z_mm (wide window)",
-                need_wide,
-                &wide.z_mm,
-                &s.lap_guide_z_mm,
-            )?,
-        );
-        if need_wide {
-            let (x, z) = lap_wide;
-            let forward = x.max > wide.aft_max_x_mm;
-            let regions = [
-                (WideRegion::Aft, x.min <= wide.aft_max_x_mm),
-                (
-                    WideRegion::ForwardLow,
-                    forward && z.min <= wide.forward_low_max_z_mm,
-                ),
-                (
-                    WideRegion::ForwardHigh,
-                    forward && z.max > wide.forward_low_max_z_mm,
-                ),
-            ];
-            for (region, present) in regions {
-                if present
-                    && wide_angle_range(wide, region)
+        let resolve = |name: &str, needed: bool, w: &LapWindow, angled: bool| {
+            if !needed {
+                return Ok(None);
+            }
+            let rw =
+                ResolvedWindow::new(w, &s.lap_guide_x_mm, &s.lap_guide_z_mm).ok_or_else(|| {
+                    infeasible(
+                        "lap_guide_x_mm",
+                        &format!("the {name} window does not meet the space's x/z box"),
+                    )
+                })?;
+            if angled {
+                for k in rw.regions() {
+                    if w.regions[k]
+                        .angle_deg
                         .intersect(&s.lap_guide_angle_deg)
                         .is_none()
-                {
-                    return Err(infeasible(
-                        "lap_guide_angle_deg",
-                        &format!(
-                            "the wide-guide {region:?} region's angle range does not meet the space's range"
-                        ),
-                    ));
+                    {
+                        return Err(infeasible(
+                            "lap_guide_angle_deg",
+                            &format!(
+                                "the {name} window's region '{}' angle range does not meet the \
+                                 space's range",
+                                w.regions[k].name
+                            ),
+                        ));
+                    }
                 }
             }
-        }
-        let nar = &r.lap_narrow;
-        let need_nar = need(LapGuide::Narrow);
-        let lap_narrow = (
-            clip(
-                "lap_guide_x_mm (narrow window)",
-                need_nar,
-                &nar.x_mm,
-                &s.lap_guide_x_mm,
-            )?,
-            clip(
-                "lap_guide_z_mm (narrow window)",
-                need_nar,
-                &nar.z_mm,
-                &s.lap_guide_z_mm,
-            )?,
-            clip(
-                "lap_guide_angle_deg (narrow window)",
-                need_nar,
-                &nar.angle_deg,
-                &s.lap_guide_angle_deg,
-            )?,
-        );
-        let sr = &r.lap_slipring;
-        let need_sr = need(LapGuide::Fixed) || need(LapGuide::Flexible);
-        let lap_slipring = (
-            clip(
-                "lap_guide_x_mm (slipring window)",
-                need_sr,
-                &sr.x_mm,
-                &s.lap_guide_x_mm,
-            )?,
-            clip(
-                "lap_guide_z_mm (slipring window)",
-                need_sr,
-                &sr.z_mm,
-                &s.lap_guide_z_mm,
-            )?,
-        );
+            Ok(Some(rw))
+        };
+        let lap_wide = resolve("wide", need(LapGuide::Wide), &r.lap_wide, true)?;
+        let lap_narrow = resolve("narrow", need(LapGuide::Narrow), &r.lap_narrow, true)?;
+        let lap_slipring = resolve(
+            "slipring",
+            need(LapGuide::Fixed) || need(LapGuide::Flexible),
+            &r.lap_slipring,
+            false,
+        )?;
         let sh = &r.shoulder_full;
         let shoulder_full = (
             clip(
@@ -342,14 +269,27 @@ impl Realizer {
         let types = &s.lap_guide_type;
         let has = |t: LapGuide| types.contains(&t);
         let slip = has(LapGuide::Fixed) || has(LapGuide::Flexible);
-        let lap_x = (has(LapGuide::Wide) && wide(&self.lap_wide.0))
-            || (has(LapGuide::Narrow) && wide(&self.lap_narrow.0))
-            || (slip && wide(&self.lap_slipring.0));
-        let lap_z = (has(LapGuide::Wide) && wide(&self.lap_wide.1))
-            || (has(LapGuide::Narrow) && wide(&self.lap_narrow.1))
-            || (slip && wide(&self.lap_slipring.1));
-        let lap_angle = (has(LapGuide::Wide) && wide(&s.lap_guide_angle_deg))
-            || (has(LapGuide::Narrow) && wide(&self.lap_narrow.2));
+        let windows = [
+            (has(LapGuide::Wide), &self.lap_wide, &r.lap_wide, true),
+            (has(LapGuide::Narrow), &self.lap_narrow, &r.lap_narrow, true),
+            (slip, &self.lap_slipring, &r.lap_slipring, false),
+        ];
+        let (mut lap_x, mut lap_z, mut lap_angle) = (false, false, false);
+        for (used, rw, w, angled) in windows {
+            let Some(rw) = rw.as_ref().filter(|_| used) else {
+                continue;
+            };
+            let (vx, vz) = rw.varies();
+            lap_x |= vx;
+            lap_z |= vz;
+            lap_angle |= angled
+                && rw.regions().any(|k| {
+                    w.regions[k]
+                        .angle_deg
+                        .intersect(&s.lap_guide_angle_deg)
+                        .is_some_and(|iv| iv.width() > 0.0)
+                });
+        }
         let mut continuous = vec![false; C::COUNT];
         continuous[C::SeatbackDepthBight.index()] = full && wide(&self.seatback_depth_bight_full);
         continuous[C::TotalCushionLength.index()] = wide(&self.total_cushion_length);
@@ -416,7 +356,7 @@ impl Realizer {
         }
         .lerp(u(C::CushionDepthBight));
 
-        // Cushion lengths: length 1 on the A6 line, length 2 = total - length 1.
+        // Cushion lengths: length 1 in the A6 band, length 2 = total - length 1.
         let total = self.total_cushion_length.lerp(u(C::TotalCushionLength));
         let l2 = &s.cushion_length_2_mm;
         let by_rest = Interval::new(total - l2.max, total - l2.min);
@@ -445,24 +385,25 @@ impl Realizer {
         // Lap guide: position inside the type's window; angle per wide region or narrow range;
         // sliprings have no angle (stored 0.0).
         let lap_guide_type = s.lap_guide_type[lv(L::LapGuideType)];
-        let (lx, lz) = match lap_guide_type {
-            LapGuide::Wide => (self.lap_wide.0, self.lap_wide.1),
-            LapGuide::Narrow => (self.lap_narrow.0, self.lap_narrow.1),
-            LapGuide::Fixed | LapGuide::Flexible => (self.lap_slipring.0, self.lap_slipring.1),
+        let (window, rw) = match lap_guide_type {
+            LapGuide::Wide => (&r.lap_wide, &self.lap_wide),
+            LapGuide::Narrow => (&r.lap_narrow, &self.lap_narrow),
+            LapGuide::Fixed | LapGuide::Flexible => (&r.lap_slipring, &self.lap_slipring),
         };
-        let lap_x = lx.lerp(u(C::LapGuideX));
-        let lap_z = lz.lerp(u(C::LapGuideZ));
-        let lap_angle = match lap_guide_type {
-            LapGuide::Wide => {
-                let region = wide_region(&r.lap_wide, lap_x, lap_z);
-                let range = wide_angle_range(&r.lap_wide, region)
-                    .intersect(&s.lap_guide_angle_deg)
-                    // Unreachable: Realizer::new checked every present region.
-                    .unwrap_or(s.lap_guide_angle_deg);
-                range.lerp(u(C::LapGuideAngle))
-            }
-            LapGuide::Narrow => self.lap_narrow.2.lerp(u(C::LapGuideAngle)),
-            LapGuide::Fixed | LapGuide::Flexible => 0.0,
+        // Unreachable `None`: Realizer::new resolved the window of every sampled type.
+        let rw = rw
+            .as_ref()
+            .ok_or_else(|| infeasible("lap_guide_type", "no window for the type"))?;
+        let (lap_x, lap_z, region) = rw.map(u(C::LapGuideX), u(C::LapGuideZ));
+        let lap_angle = if lap_guide_type.has_angle() {
+            window.regions[region]
+                .angle_deg
+                .intersect(&s.lap_guide_angle_deg)
+                // Unreachable: Realizer::new checked every present region.
+                .unwrap_or(s.lap_guide_angle_deg)
+                .lerp(u(C::LapGuideAngle))
+        } else {
+            0.0
         };
 
         // Shoulder guide: full -> fixed, inside the window; backless -> flexible or free,
@@ -550,8 +491,13 @@ mod tests {
         .unwrap();
         assert!((d.booster.seatback_depth_bight_mm - 197.0).abs() < 1e-9);
         assert!((d.booster.seatback_depth_300_mm - 141.3).abs() < 1e-9);
-        assert!((d.booster.cushion_length_1_mm - 288.2).abs() < 1e-9);
-        assert!((d.booster.cushion_length_2_mm - (405.7 - 288.2)).abs() < 1e-9);
+        // Length 1 at the top of the A6 band at the longest total.
+        let r = RuleSettings::default();
+        let top = r.cushion_length_1_fit.eval(405.7) + r.cushion_length_1_band_mm;
+        assert!((d.booster.cushion_length_1_mm - top).abs() < 1e-9);
+        assert!((d.booster.cushion_length_2_mm - (405.7 - top)).abs() < 1e-9);
+        // Angle 2 on the decreasing A7 line: the largest angle 1 gives the smallest angle 2.
+        assert!((d.booster.cushion_angle_2_deg - 54.7).abs() < 1e-9);
         assert_eq!(d.booster.shoulder_guide_type, ShoulderGuide::Fixed);
     }
 
@@ -577,7 +523,11 @@ mod tests {
             cushion_length_2_mm: Interval::new(34.3, 50.0),
             ..ParamSpace::default()
         };
-        let err = Realizer::new(&space, &RuleSettings::default()).unwrap_err();
+        let rules = RuleSettings {
+            cushion_length_1_band_mm: 0.0,
+            ..RuleSettings::default()
+        };
+        let err = Realizer::new(&space, &rules).unwrap_err();
         assert!(
             matches!(err, StudyError::Infeasible { ref parameter, .. } if parameter == "total_cushion_length_mm"),
             "{err}"

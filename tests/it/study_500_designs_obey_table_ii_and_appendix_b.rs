@@ -2,9 +2,7 @@
 //! dependency rule holds, each checked explicitly against numbers written out here.
 
 use dag::booster::{BoosterType, LapGuide, ShoulderGuide};
-use dag::study::{
-    Design, ParamSpace, RuleSettings, SamplerSettings, WideRegion, sample_designs, wide_region,
-};
+use dag::study::{Design, ParamSpace, RuleSettings, SamplerSettings, sample_designs};
 
 const EPS: f64 = 1e-9;
 
@@ -96,17 +94,12 @@ fn sample_of_500_obeys_table_ii_and_every_dependency_rule() {
         inside("lap_guide_x_mm", d.booster.lap_guide_x_mm, 20.6, 206.4);
         inside("lap_guide_z_mm", d.booster.lap_guide_z_mm, -3.9, 87.2);
 
-        // Rule: cushion length 1 on the A6 line of total length; length 2 = total - length 1.
-        let l1 = line(
-            d.booster.total_cushion_length_mm,
-            207.9,
-            405.7,
-            107.1,
-            288.2,
-        );
+        // Rule: cushion length 1 within +/- 45 mm of the A6 line, which splits the total's
+        // excess over 107.1 + 34.3 mm in proportion 181.1 : 175.7; length 2 = total - length 1.
+        let l1 = 107.1 + 181.1 / (181.1 + 175.7) * (d.booster.total_cushion_length_mm - 141.4);
         assert!(
-            (d.booster.cushion_length_1_mm - l1).abs() < EPS,
-            "design {i}: length 1 off its line"
+            (d.booster.cushion_length_1_mm - l1).abs() <= 45.0 + EPS,
+            "design {i}: length 1 outside the A6 band"
         );
         assert!(
             (d.booster.cushion_length_2_mm
@@ -115,8 +108,8 @@ fn sample_of_500_obeys_table_ii_and_every_dependency_rule() {
                 < EPS,
             "design {i}: length 2 != total - length 1"
         );
-        // Rule: cushion angle 2 on the A7 line of angle 1.
-        let a2 = line(d.booster.cushion_angle_1_deg, 55.8, 84.6, 54.7, 105.2);
+        // Rule: cushion angle 2 on the decreasing A7 line of angle 1.
+        let a2 = line(d.booster.cushion_angle_1_deg, 55.8, 84.6, 105.2, 54.7);
         assert!(
             (d.booster.cushion_angle_2_deg - a2).abs() < EPS,
             "design {i}: angle 2 off its line"
@@ -204,32 +197,33 @@ fn sample_of_500_obeys_table_ii_and_every_dependency_rule() {
         // Rule: lap guide inside its type's window; angle per region; sliprings no angle.
         match d.booster.lap_guide_type {
             LapGuide::Wide => {
-                let w = &rules.lap_wide;
+                let (x, z) = (d.booster.lap_guide_x_mm, d.booster.lap_guide_z_mm);
+                // Inside the band between (20.6, 10.0)-(206.4, -3.9) and (20.6, 87.2)-(206.4, 45.0).
+                let lo = line(x, 20.6, 206.4, 10.0, -3.9);
+                let hi = line(x, 20.6, 206.4, 87.2, 45.0);
                 assert!(
-                    w.x_mm.contains(d.booster.lap_guide_x_mm)
-                        && w.z_mm.contains(d.booster.lap_guide_z_mm)
+                    z >= lo - 0.1 && z <= hi + 0.1,
+                    "design {i}: wide guide at ({x}, {z}) outside the band [{lo}, {hi}]"
                 );
-                let (lo, hi) =
-                    match wide_region(w, d.booster.lap_guide_x_mm, d.booster.lap_guide_z_mm) {
-                        // Aft guides more vertical, forward-low more horizontal (Appendix B).
-                        WideRegion::Aft => {
-                            assert!(d.booster.lap_guide_x_mm <= 100.0);
-                            (40.0, 100.6)
-                        }
-                        WideRegion::ForwardLow => {
-                            assert!(
-                                d.booster.lap_guide_x_mm > 100.0
-                                    && d.booster.lap_guide_z_mm <= 40.0
-                            );
-                            (-8.7, 50.0)
-                        }
-                        WideRegion::ForwardHigh => {
-                            assert!(
-                                d.booster.lap_guide_x_mm > 100.0 && d.booster.lap_guide_z_mm > 40.0
-                            );
-                            (10.0, 80.0)
-                        }
-                    };
+                let region = rules
+                    .lap_wide
+                    .region_at(x, z)
+                    .expect("inside a wide region");
+                let (lo, hi) = match region {
+                    // Aft guides more vertical, forward-low more horizontal (Appendix B).
+                    0 => {
+                        assert!(x <= 95.0 + EPS);
+                        (40.0, 100.6)
+                    }
+                    1 => {
+                        assert!(x >= 95.0 - EPS);
+                        (-8.7, 50.0)
+                    }
+                    _ => {
+                        assert!(x >= 95.0 - EPS);
+                        (10.0, 80.0)
+                    }
+                };
                 inside(
                     "wide lap guide angle",
                     d.booster.lap_guide_angle_deg,
@@ -240,16 +234,21 @@ fn sample_of_500_obeys_table_ii_and_every_dependency_rule() {
             LapGuide::Narrow => {
                 let w = &rules.lap_narrow;
                 assert!(
-                    w.x_mm.contains(d.booster.lap_guide_x_mm)
-                        && w.z_mm.contains(d.booster.lap_guide_z_mm)
+                    w.region_at(d.booster.lap_guide_x_mm, d.booster.lap_guide_z_mm)
+                        .is_some()
                 );
-                assert!(w.angle_deg.contains(d.booster.lap_guide_angle_deg));
+                inside(
+                    "narrow lap guide angle",
+                    d.booster.lap_guide_angle_deg,
+                    -8.7,
+                    100.6,
+                );
             }
             LapGuide::Fixed | LapGuide::Flexible => {
                 let w = &rules.lap_slipring;
                 assert!(
-                    w.x_mm.contains(d.booster.lap_guide_x_mm)
-                        && w.z_mm.contains(d.booster.lap_guide_z_mm)
+                    w.region_at(d.booster.lap_guide_x_mm, d.booster.lap_guide_z_mm)
+                        .is_some()
                 );
                 assert_eq!(
                     d.booster.lap_guide_angle_deg, 0.0,
@@ -257,6 +256,13 @@ fn sample_of_500_obeys_table_ii_and_every_dependency_rule() {
                 );
             }
         }
+        // Guide positions 16 and 17 depend on each other: no guide far forward and high.
+        assert!(
+            !(d.booster.lap_guide_x_mm > 180.0 && d.booster.lap_guide_z_mm > 50.0),
+            "design {i}: lap guide at ({}, {})",
+            d.booster.lap_guide_x_mm,
+            d.booster.lap_guide_z_mm
+        );
     }
 }
 
@@ -278,18 +284,13 @@ fn sample_of_500_covers_every_level_and_wide_region() {
     assert!(count(&|d| d.booster.isofix) == 250);
     assert!(count(&|d| d.booster.shoulder_guide_type == ShoulderGuide::Free) > 0);
     assert!(count(&|d| d.booster.shoulder_guide_type == ShoulderGuide::Flexible) > 0);
-    for region in [
-        WideRegion::Aft,
-        WideRegion::ForwardLow,
-        WideRegion::ForwardHigh,
-    ] {
+    for region in 0..3 {
         let n = count(&|d| {
             d.booster.lap_guide_type == LapGuide::Wide
-                && wide_region(
-                    &rules.lap_wide,
-                    d.booster.lap_guide_x_mm,
-                    d.booster.lap_guide_z_mm,
-                ) == region
+                && rules
+                    .lap_wide
+                    .region_at(d.booster.lap_guide_x_mm, d.booster.lap_guide_z_mm)
+                    == Some(region)
         });
         assert!(n > 0, "no wide guide in {region:?}");
     }

@@ -11,8 +11,9 @@ fn annealed_30_point_design_beats_best_of_20_random_lhs() {
     let space = ParamSpace::default();
     let rules = RuleSettings::default();
     let mask = Realizer::new(&space, &rules).unwrap().active_mask();
-    // Every coordinate the default space and rules can vary: 10 continuous + 7 categorical.
-    assert_eq!(mask.count(), 17);
+    // Every coordinate the default space and rules can vary: 11 continuous (cushion length 1
+    // has its own coordinate in the A6 band) + 7 categorical.
+    assert_eq!(mask.count(), 18);
     let proj = |v: &[UnitPoint]| v.iter().map(|p| mask.project(p)).collect::<Vec<_>>();
     let p = 50.0;
     for seed in [1u64, 2, 3] {
