@@ -1,10 +1,10 @@
-//! Sample `n` designs with the default settings (seed from the second argument), build each
-//! booster on the default bench and print the rejections by check and every continuous
-//! parameter's sampled range next to its Table II range.
+//! Sample `n` designs with the default settings (seed from the second argument; a third
+//! argument `free` drops the feasibility constraint), build each booster on the default
+//! bench and print the rejections by check and every continuous parameter's sampled range.
 //!
 //! `cargo run --release --example sample_report -- 1000 1`
-use dag::booster::{BenchSettings, BoosterError, BoosterSettings, build, build_bench};
-use dag::study::{ParamSpace, RuleSettings, SamplerSettings, sample_designs};
+use dag::booster::{BenchSettings, BoosterError, BoosterSettings, build, build_bench, check};
+use dag::study::{ParamSpace, RuleSettings, SamplerSettings, sample_designs_with};
 use std::collections::BTreeMap;
 
 fn main() {
@@ -15,17 +15,20 @@ fn main() {
         seed,
         ..SamplerSettings::default()
     };
+    let constrained = args.get(3).map(|s| s != "free").unwrap_or(true);
+    let bench = build_bench(&BenchSettings::default()).unwrap();
+    let bs = BoosterSettings::default();
     let t = std::time::Instant::now();
-    let (_, designs) = sample_designs(
+    let (_, designs) = sample_designs_with(
         &ParamSpace::default(),
         &RuleSettings::default(),
         &settings,
         n,
         &[],
+        &mut |d| !constrained || check(&d.booster, &bench, &bs).is_ok(),
     )
     .unwrap();
     let took = t.elapsed();
-    let bench = build_bench(&BenchSettings::default()).unwrap();
     let mut by_check: BTreeMap<String, usize> = BTreeMap::new();
     for d in &designs {
         match build(&d.booster, &bench, &BoosterSettings::default()) {
@@ -38,7 +41,7 @@ fn main() {
     }
     let rejected: usize = by_check.values().sum();
     println!(
-        "n {n} seed {seed}: sampled in {:.2} s; rejected {rejected} ({:.1} %) {by_check:?}",
+        "n {n} seed {seed} constrained {constrained}: sampled in {:.2} s; rejected {rejected} ({:.1} %) {by_check:?}",
         took.as_secs_f64(),
         100.0 * rejected as f64 / n as f64
     );

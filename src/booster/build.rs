@@ -66,6 +66,20 @@ pub struct Booster {
     pub surfaces: ContactSurfaces,
 }
 
+/// The geometric checks of [`build`] without meshing or equipping: spec and settings
+/// validity, profile, fit on the bench and meshable thickness (`check_fit`). Cheap (no mesh):
+/// the study sampler's feasibility constraint.
+pub fn check(
+    spec: &BoosterSpec,
+    bench: &Bench,
+    settings: &BoosterSettings,
+) -> Result<(), BoosterError> {
+    spec.validate()?;
+    settings.validate()?;
+    check_fit(&build_profile(spec, bench, settings), bench, settings)?;
+    Ok(())
+}
+
 /// Builds a booster on a bench: validates, places, checks the fit, meshes and equips it.
 pub fn build(
     spec: &BoosterSpec,

@@ -23,11 +23,40 @@ impl Artifact for BoosterSpec {
     const TYPE: &'static str = "booster-spec";
 }
 
-/// The whole sample: unit points and realised designs, in design order.
+/// What the sample node found about the booster feasibility constraint (issue 9).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct FeasibilityReport {
+    /// True if the annealer ran with the booster's geometric checks as a constraint.
+    pub constrained: bool,
+    /// Random LHS points of the unconstrained space that were probed.
+    pub probe_points: u32,
+    /// How many of them fail a booster check: the raw infeasible fraction's numerator.
+    pub probe_infeasible: u32,
+    /// Probe failures per check name, sorted by name.
+    pub probe_by_check: Vec<(String, u32)>,
+    /// Designs of the sample that still fail a check: (index, check and numbers); empty
+    /// unless the annealer found no feasible arrangement within its budget.
+    pub infeasible_designs: Vec<(u32, String)>,
+}
+
+impl FeasibilityReport {
+    /// `probe_infeasible / probe_points` (0 when nothing was probed).
+    pub fn raw_infeasible_fraction(&self) -> f64 {
+        if self.probe_points == 0 {
+            0.0
+        } else {
+            f64::from(self.probe_infeasible) / f64::from(self.probe_points)
+        }
+    }
+}
+
+/// The whole sample: unit points and realised designs, in design order, plus the
+/// feasibility report.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DesignTable {
     pub points: Vec<UnitPoint>,
     pub designs: Vec<Design>,
+    pub feasibility: FeasibilityReport,
 }
 
 impl Artifact for DesignTable {

@@ -4,11 +4,25 @@
 //! output (`sample:d0007`), so its key depends on that design's bytes alone: growing the
 //! study reruns `sample`, every old design's output is bit-identical (the sampler keeps
 //! existing points), and nothing downstream of an old design runs again.
-use super::artifacts::DesignTable;
+//!
+//! Feasibility (issue 9): the booster's geometric checks (profile, fit on the bench,
+//! meshable thickness; `booster::check`) constrain the annealer, on a bench built from the
+//! node's own `feasibility.bench` settings with `feasibility.booster` booster settings, so
+//! the numbers that decide feasibility are in this node's key. They must match the `bench`
+//! and `booster` nodes' settings (the defaults do); a design that still fails is flagged
+//! with the check and its numbers. The node also probes `feasibility.probe_points` random
+//! LHS points of the unconstrained space and reports the raw infeasible fraction (log and
+//! the table's `feasibility` report).
+use super::artifacts::{DesignTable, FeasibilityReport};
 use super::typed::{DomainStage, Produced, Settings};
+use crate::booster::{BenchSettings, BoosterError, BoosterSettings, build_bench, check};
 use crate::engine::stage::{OutputSpec, ParamError, StageCtx, StageError};
-use crate::study::{Design, ParamSpace, RuleSettings, SamplerSettings, UnitPoint, sample_designs};
+use crate::study::{
+    Design, ParamSpace, Realizer, RuleSettings, SamplerSettings, UnitPoint, random_lhs,
+    sample_designs_with,
+};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 
 /// Largest design count one `sample` node takes.
 const MAX_DESIGNS: u64 = 100_000;
@@ -28,6 +42,33 @@ impl Default for Batches {
     }
 }
 
+/// The booster feasibility constraint of the sampler.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FeasibilitySettings {
+    /// Constrain the annealer with the booster checks (default true).
+    pub enabled: bool,
+    /// Random LHS points probed to report the unconstrained space's infeasible fraction
+    /// (default 1,000; 0 = no probe).
+    pub probe_points: u32,
+    /// Bench the checks place the booster on (must match the `bench` node; default = it).
+    pub bench: BenchSettings,
+    /// Booster settings of the checks (gap, minimum edge, elements through, seatback height;
+    /// must match the `booster` node's; default = its defaults).
+    pub booster: BoosterSettings,
+}
+
+impl Default for FeasibilitySettings {
+    fn default() -> Self {
+        FeasibilitySettings {
+            enabled: true,
+            probe_points: 1_000,
+            bench: BenchSettings::default(),
+            booster: BoosterSettings::default(),
+        }
+    }
+}
+
 /// The `sample` stage's settings (graph file).
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -42,6 +83,8 @@ pub struct SampleSettings {
     pub space: ParamSpace,
     /// Appendix B rule settings (fits and windows; estimates documented in `study::estimates`).
     pub rules: RuleSettings,
+    /// The booster feasibility constraint and its report.
+    pub feasibility: FeasibilitySettings,
 }
 
 impl SampleSettings {
@@ -86,7 +129,15 @@ impl Settings for SampleSettings {
             .map_err(|e| ParamError::new("rules", e.to_string()))?;
         self.sampler
             .validate()
-            .map_err(|e| ParamError::new("sampler", e.to_string()))
+            .map_err(|e| ParamError::new("sampler", e.to_string()))?;
+        self.feasibility
+            .bench
+            .validate()
+            .map_err(|e| ParamError::new("feasibility.bench", e.to_string()))?;
+        self.feasibility
+            .booster
+            .validate()
+            .map_err(|e| ParamError::new("feasibility.booster", e.to_string()))
     }
 }
 
@@ -95,7 +146,8 @@ pub struct Sample;
 
 impl DomainStage for Sample {
     const NAME: &'static str = "sample";
-    // 2: Appendix B fits A6/A7 re-derived, lap windows as 2-D regions (issue 9).
+    // 2: Appendix B fits A6/A7 re-derived, lap windows as 2-D regions, booster feasibility
+    // constraint, level-weighted objective with a budget growing with n (issue 9).
     const VERSION: u32 = 2;
     const DESCRIBE: &'static str = "step 1: maximin design over Table II + anchor + posture, Appendix B rules; one output per design";
     const INPUTS: &'static [&'static str] = &[];
@@ -117,21 +169,94 @@ impl DomainStage for Sample {
         _: (),
         _: &StageCtx<'_>,
     ) -> Result<Produced<Self::Out>, StageError> {
+        let f = &s.feasibility;
+        let bench = build_bench(&f.bench).map_err(|e| StageError::msg(e.to_string()))?;
+        // The check's verdict on one design: None = buildable, Some(check: numbers).
+        let verdict = |d: &Design| match check(&d.booster, &bench, &f.booster) {
+            Ok(()) => None,
+            Err(BoosterError::Rejected(r)) => Some((r.check.to_string(), r.detail)),
+            Err(e) => Some(("invalid".to_string(), e.to_string())),
+        };
+        let mut feasible = |d: &Design| !f.enabled || verdict(d).is_none();
         let mut points: Vec<UnitPoint> = Vec::new();
         let mut designs = Vec::new();
         let mut total = 0;
         for b in s.batches() {
             total += b;
-            let (pts, ds) = sample_designs(&s.space, &s.rules, &s.sampler, total, &points)
-                .map_err(|e| StageError::msg(e.to_string()))?;
+            let (pts, ds) = sample_designs_with(
+                &s.space,
+                &s.rules,
+                &s.sampler,
+                total,
+                &points,
+                &mut feasible,
+            )
+            .map_err(|e| StageError::msg(e.to_string()))?;
             points = pts;
             designs = ds;
         }
+        // Probe the unconstrained space (a random LHS, seeded from the sampler's seed).
+        let mut report = FeasibilityReport {
+            constrained: f.enabled,
+            probe_points: f.probe_points,
+            ..FeasibilityReport::default()
+        };
+        if f.probe_points > 0 {
+            let realizer =
+                Realizer::new(&s.space, &s.rules).map_err(|e| StageError::msg(e.to_string()))?;
+            let probe = random_lhs(
+                &s.space,
+                &s.rules,
+                f.probe_points as usize,
+                s.sampler.seed ^ 0x5EED_F00D,
+            )
+            .map_err(|e| StageError::msg(e.to_string()))?;
+            let mut by_check: BTreeMap<String, u32> = BTreeMap::new();
+            for (i, p) in probe.iter().enumerate() {
+                let d = realizer
+                    .realize(i as u32, p)
+                    .map_err(|e| StageError::msg(e.to_string()))?;
+                if let Some((c, _)) = verdict(&d) {
+                    *by_check.entry(c).or_default() += 1;
+                }
+            }
+            report.probe_infeasible = by_check.values().sum();
+            report.probe_by_check = by_check.into_iter().collect();
+        }
+        let mut flags = Vec::new();
+        for d in &designs {
+            if let Some((c, detail)) = verdict(d) {
+                flags.push(format!("design {} fails check {c}: {detail}", d.index));
+                report
+                    .infeasible_designs
+                    .push((d.index, format!("{c}: {detail}")));
+            }
+        }
+        let log = format!(
+            "unconstrained space: {} of {} random LHS points fail a booster check ({:.1} %){}\n\
+             sample: {} designs, {} fail a check (constraint {})\n",
+            report.probe_infeasible,
+            report.probe_points,
+            100.0 * report.raw_infeasible_fraction(),
+            report
+                .probe_by_check
+                .iter()
+                .map(|(c, k)| format!("; {c} {k}"))
+                .collect::<String>(),
+            designs.len(),
+            report.infeasible_designs.len(),
+            if f.enabled { "on" } else { "off" },
+        );
         let table = DesignTable {
             points,
             designs: designs.clone(),
+            feasibility: report,
         };
-        Ok((table, designs).into())
+        Ok(Produced {
+            out: (table, designs),
+            flags,
+            log: Some(log.into_bytes()),
+        })
     }
 
     fn export(

@@ -11,7 +11,9 @@
 //! the space), and the independents' ranges are narrowed in advance so every band is
 //! non-empty. Estimated numbers (the unpublished Figs. A1-A7) live in `estimates.rs`
 //! (`RuleSettings`). Growing a study keeps the old points bit-identical and anneals only the
-//! new ones against the whole set.
+//! new ones against the whole set. A caller-supplied feasibility test (the booster's
+//! geometric checks, passed in by the `sample` stage; this module knows no booster geometry
+//! beyond the spec) constrains the annealer, so every sampled design is buildable.
 
 mod error;
 mod estimates;
@@ -29,12 +31,12 @@ pub use lhs::{latin_hypercube, random_lhs};
 pub use params::{Design, Interval, LapAnchor, ParamSpace, Posture, table_ii};
 pub use phi_p::{Metric, distance, min_distance, phi_p};
 pub use rules::{Realizer, realize};
-pub use sampler::{SamplerSettings, resample, sample};
+pub use sampler::{SamplerSettings, resample, sample, sample_with};
 pub use unit::{ActiveMask, ContinuousCoord, LevelCoord, UnitPoint};
 pub use window::{LapRegion, LapWindow, ResolvedWindow};
 
-/// The study stage's entry point: sample `n` points (keeping `existing` as the first ones)
-/// and realise each as a `Design` numbered by its position.
+/// Sample `n` points (keeping `existing` as the first ones) and realise each as a `Design`
+/// numbered by its position; unconstrained (see [`sample_designs_with`]).
 pub fn sample_designs(
     space: &ParamSpace,
     rules: &RuleSettings,
@@ -42,7 +44,20 @@ pub fn sample_designs(
     n: usize,
     existing: &[UnitPoint],
 ) -> Result<(Vec<UnitPoint>, Vec<Design>), StudyError> {
-    let points = sample(space, rules, settings, n, existing)?;
+    sample_designs_with(space, rules, settings, n, existing, &mut |_| true)
+}
+
+/// The study stage's entry point: [`sample_designs`] with a feasibility constraint on the
+/// realised designs (`feasible`; see [`sample_with`]).
+pub fn sample_designs_with(
+    space: &ParamSpace,
+    rules: &RuleSettings,
+    settings: &SamplerSettings,
+    n: usize,
+    existing: &[UnitPoint],
+    feasible: &mut dyn FnMut(&Design) -> bool,
+) -> Result<(Vec<UnitPoint>, Vec<Design>), StudyError> {
+    let points = sample_with(space, rules, settings, n, existing, feasible)?;
     let realizer = Realizer::new(space, rules)?;
     let designs = points
         .iter()
