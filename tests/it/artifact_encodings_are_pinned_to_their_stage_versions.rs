@@ -8,7 +8,9 @@ use dag::engine::Digest;
 use dag::occupant::seeds::{catalog, seed_of};
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, position};
 use dag::scene::seat_geometry;
-use dag::stages::artifacts::{DesignTable, OccupantArtifact, Positioned, StudyTable};
+use dag::stages::artifacts::{
+    DesignTable, FeasibilityReport, OccupantArtifact, Positioned, StudyTable,
+};
 use dag::stages::typed::{Artifact, DomainStage};
 use dag::stages::verdict::{Rejected, Verdict};
 use dag::stages::{bench, booster, design, occupant, position as pos, sample, seed, table};
@@ -32,8 +34,8 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "design-table",
         "sample",
-        1,
-        "e2bb3fd5017c91b7cf4ed0308f56d68c51faf752634398da638ba577e64f5fc7",
+        2,
+        "111327e12608d1f9af787abb62c6f15752dcd65ac7c5601ec7e425ff8fa1ae40",
     ),
     (
         "bench",
@@ -103,6 +105,13 @@ fn artifact_encodings_are_pinned_to_their_stage_versions() {
             levels: vec![0, 1, 2],
         }],
         designs: vec![design.clone()],
+        feasibility: FeasibilityReport {
+            constrained: true,
+            probe_points: 1000,
+            probe_infeasible: 50,
+            probe_by_check: vec![("CushionPastBenchEnd".into(), 36), ("Thickness".into(), 14)],
+            infeasible_designs: vec![(3, "CushionPastBenchEnd: 512.0 mm > 510.0 mm".into())],
+        },
     };
     let bench_v = build_bench(&BenchSettings::default()).expect("bench");
     let booster_v: Verdict<_> =

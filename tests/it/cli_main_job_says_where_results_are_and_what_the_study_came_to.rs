@@ -13,7 +13,7 @@ inputs = { designs = "design-*/design:design", boosters = "design-*/booster", po
 
 [[override]]
 match = "design-0001/booster"
-params = { placement_gap_mm = 300.0 }
+params = { min_elements_through = 50 }
 "#;
 
 fn run_text(env: &Env) -> String {
@@ -33,7 +33,7 @@ fn run_text(env: &Env) -> String {
 fn main_job_says_where_results_are_and_what_the_study_came_to() {
     let env = Env::new(&study_graph(4, "[4]", TABLE));
     let first = run_text(&env);
-    // Design 1's booster is rejected (a 300 mm required gap to the bench cannot be met);
+    // Design 1's booster is rejected (50 elements of >= 4 mm through every depth cannot be met);
     // its position node passes that on and is not counted as executed.
     assert!(first.contains("reject design-0001/booster"), "{first}");
     assert!(
