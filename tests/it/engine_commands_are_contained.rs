@@ -33,6 +33,9 @@ params = { index = "{i}", sleep_ms = 300 }
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(143), "{stderr}");
     assert!(stderr.contains("SIGTERM"), "{stderr}");
+    // The message says what happens.
+    assert!(stderr.contains("running commands are killed"), "{stderr}");
+    assert!(stderr.contains("nothing new starts"), "{stderr}");
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["interrupted"], true);
     assert!(!common::executed(&v).is_empty(), "{v:#}");
