@@ -79,7 +79,7 @@ pub struct BoosterSettings {
     /// anything is allocated: against an upper bound for the largest Table II booster when
     /// the graph is loaded ([`BoosterSettings::mesh_elements_bound`]), and against the
     /// design's exact count before meshing. estimate: 2,000,000 (the default 10 mm edge
-    /// gives ~70,000 for the largest booster; 4 mm edges ~1.1 million).
+    /// bounds the largest booster at ~81,000; 4 mm edges at ~1.2 million).
     pub max_mesh_elements: u64,
 }
 
@@ -87,6 +87,8 @@ pub struct BoosterSettings {
 /// seatback depth (Table II maxima: 405.7, 447.9, 142.8 and 197.0 mm, rounded up).
 const ENVELOPE_CUSHION_MM: [f64; 3] = [410.0, 450.0, 145.0];
 const ENVELOPE_SEATBACK_DEPTH_MM: f64 = 200.0;
+/// Cushion patches the profile is meshed in, at most (each may round up by one cell).
+const CUSHION_PATCHES: f64 = 4.0;
 
 impl Default for BoosterSettings {
     fn default() -> Self {
@@ -169,7 +171,9 @@ impl BoosterSettings {
                 .max(f64::from(self.min_elements_through))
         };
         let [cl, cb, cd] = ENVELOPE_CUSHION_MM;
-        along(cl) * along(cb) * through(cd)
+        // The meshed cushion path runs along the top and down the front face (length plus
+        // depth), in up to `CUSHION_PATCHES` patches, each rounded to whole cells.
+        (along(cl + cd) + CUSHION_PATCHES) * along(cb) * through(cd)
             + along(self.seatback_height_mm) * along(cb) * through(ENVELOPE_SEATBACK_DEPTH_MM)
     }
 

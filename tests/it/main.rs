@@ -9,6 +9,7 @@ mod booster_checks_reject_with_named_check;
 mod booster_deck_accepted_by_dynars;
 mod booster_exports_vtk_svg;
 mod booster_guides_follow_table_a6;
+mod booster_mesh_element_count_is_exact_and_bounded;
 mod booster_mesh_validity;
 mod booster_settings_and_determinism;
 mod booster_volume_closed_form;
