@@ -125,11 +125,9 @@ pub fn with_sources(effective: &Params, sources: &Sources) -> Vec<Setting> {
             // A given leaf, or a given table above it (a table given whole).
             let source = sources
                 .iter()
-                .find(|(s, _)| {
-                    *s == name || (name.starts_with(s.as_str()) && name[s.len()..].starts_with('.'))
-                })
+                .find(|(s, _)| within(s, &name))
                 .map(|(_, src)| *src)
-                .unwrap_or(if name.starts_with(ENV_CAPTURED) {
+                .unwrap_or(if within(ENV_CAPTURED, &name) {
                     SettingSource::Environment
                 } else {
                     SettingSource::Code
@@ -146,10 +144,17 @@ pub fn with_sources(effective: &Params, sources: &Sources) -> Vec<Setting> {
 /// A given leaf the effective settings do not contain: the stage does not know that name.
 pub fn unknown_given(given: &Params, effective: &Params) -> Option<String> {
     let eff: Vec<String> = leaves(effective).into_iter().map(|(n, _)| n).collect();
-    leaves(given).into_iter().map(|(n, _)| n).find(|n| {
-        !eff.iter()
-            .any(|e| e == n || (e.starts_with(n.as_str()) && e[n.len()..].starts_with('.')))
-    })
+    leaves(given)
+        .into_iter()
+        .map(|(n, _)| n)
+        .find(|n| !eff.iter().any(|e| within(n, e)))
+}
+
+/// Whether dotted `name` is `prefix` itself or a leaf beneath it (`a.b` is within `a`,
+/// `ab` is not).
+fn within(prefix: &str, name: &str) -> bool {
+    name.strip_prefix(prefix)
+        .is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
 }
 
 #[cfg(test)]

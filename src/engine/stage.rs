@@ -183,8 +183,11 @@ pub trait Stage: Send + Sync {
     }
     /// Declared outputs (may depend on params).
     fn outputs(&self, params: &Params) -> Vec<OutputSpec>;
-    /// Validates params before anything runs.
-    fn check(&self, params: &Params) -> Result<(), ParamError>;
+    /// Validates params before anything runs, for a stage without code defaults (the
+    /// default [`Stage::resolve`] calls it); a stage that overrides `resolve` validates there.
+    fn check(&self, _params: &Params) -> Result<(), ParamError> {
+        Ok(())
+    }
     /// The node's **effective settings**: the stage's code defaults merged with the graph's
     /// `given` values, validated, in one canonical form. This, not `given`, is hashed into
     /// the key and handed to [`Stage::run`], so a changed code default reruns what it shapes

@@ -2,7 +2,7 @@
 //! joint, ISOFIX, belt guides and the fit checks against the bench.
 use super::bench::param_error;
 use super::typed::{Artifact, DomainStage, Produced, Settings};
-use super::verdict::{Rejected, Verdict};
+use super::verdict::{Rejected, Verdict, warning_flag};
 use crate::booster::{Bench, Booster, BoosterError, BoosterSettings, BoosterSpec, build};
 use crate::engine::stage::{Inputs, ParamError, StageCtx, StageError};
 use std::path::{Path, PathBuf};
@@ -11,6 +11,18 @@ impl Settings for BoosterSettings {
     fn validate(&self) -> Result<(), ParamError> {
         BoosterSettings::validate(self).map_err(param_error)
     }
+}
+
+/// The warning for a computed mass outside the Table II #13 recorded range. Not a
+/// rejection: the paper computes mass, it does not sample or check it.
+pub fn mass_warning(mass_kg: f64) -> Option<String> {
+    let range = crate::study::table_ii::MASS_KG;
+    (!range.contains(mass_kg)).then(|| {
+        warning_flag(&format!(
+            "mass {mass_kg:.2} kg outside the recorded range {}-{} kg (Table II #13)",
+            range.min, range.max
+        ))
+    })
 }
 
 /// One design's booster; a failed fit check is a recorded rejection, not a failure.
@@ -42,17 +54,10 @@ impl DomainStage for BoosterStage {
             // A spec or settings error is a bug upstream or a bad override: fail the node.
             Err(e) => return Err(StageError::msg(e.to_string())),
         };
-        let mut flags = Vec::new();
-        if let Verdict::Ok(b) = &verdict {
-            let range = crate::study::table_ii::MASS_KG;
-            if !range.contains(b.mass_kg) {
-                // Not a rejection: the paper computes mass, it does not sample or check it.
-                flags.push(format!(
-                    "warning: mass {:.2} kg outside the recorded range {}-{} kg (Table II #13)",
-                    b.mass_kg, range.min, range.max
-                ));
-            }
-        }
+        let flags = match &verdict {
+            Verdict::Ok(b) => mass_warning(b.mass_kg).into_iter().collect(),
+            Verdict::Rejected(_) => Vec::new(),
+        };
         Ok(Produced {
             out: verdict,
             flags,

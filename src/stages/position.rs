@@ -75,13 +75,12 @@ impl DomainStage for PositionStage {
         let p = v.ok().map_err(|r| {
             StageError::msg(format!("{node} was rejected ({}: {})", r.check, r.detail))
         })?;
-        let de = |name: &str| inputs.one(name).map(<[u8]>::to_vec);
-        let occ = OccupantArtifact::decode(&de("occupant")?).map_err(StageError::msg)?;
-        let booster = Verdict::<Booster>::decode(&de("booster")?)
+        let occ = OccupantArtifact::decode(inputs.one("occupant")?).map_err(StageError::msg)?;
+        let booster = Verdict::<Booster>::decode(inputs.one("booster")?)
             .map_err(StageError::msg)?
             .ok()
             .map_err(|r| StageError::msg(r.detail))?;
-        let bench = Bench::decode(&de("bench")?).map_err(StageError::msg)?;
+        let bench = Bench::decode(inputs.one("bench")?).map_err(StageError::msg)?;
         super::files::write_placement(
             node,
             &p,

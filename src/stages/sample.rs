@@ -14,7 +14,7 @@
 //! LHS points of the unconstrained space and reports the raw infeasible fraction (log and
 //! the table's `feasibility` report).
 use super::artifacts::{DesignTable, FeasibilityReport};
-use super::typed::{DomainStage, Produced, Settings};
+use super::typed::{Artifact, DomainStage, Produced, Settings};
 use crate::booster::{BenchSettings, BoosterError, BoosterSettings, build_bench, check};
 use crate::engine::stage::{OutputSpec, ParamError, StageCtx, StageError};
 use crate::study::{
@@ -158,8 +158,8 @@ impl DomainStage for Sample {
 
     fn outputs(&self, s: &SampleSettings) -> Vec<OutputSpec> {
         let total: usize = s.batches().iter().sum();
-        let mut v = vec![OutputSpec::new("table", "design-table")];
-        v.extend((0..total).map(|i| OutputSpec::new(&format!("d{i:04}"), "design")));
+        let mut v = vec![OutputSpec::new("table", DesignTable::TYPE)];
+        v.extend((0..total).map(|i| OutputSpec::new(&format!("d{i:04}"), Design::TYPE)));
         v
     }
 

@@ -208,7 +208,6 @@ pub struct Summary {
 
 impl Summary {
     pub fn of(t: &StudyTable) -> Summary {
-        let range = crate::study::table_ii::MASS_KG;
         let mut s = Summary {
             designs: t.rows.len(),
             ..Summary::default()
@@ -221,7 +220,7 @@ impl Summary {
             } else if r.position == "placed" {
                 s.placed += 1;
             }
-            if r.mass_kg.is_some_and(|m| !range.contains(m)) {
+            if r.mass_kg.and_then(super::booster::mass_warning).is_some() {
                 s.warned += 1;
             }
         }

@@ -286,8 +286,7 @@ pub trait OutputSet: Sized {
 }
 
 fn flag_of<T: Artifact>(v: &T) -> Option<String> {
-    v.rejection()
-        .map(|r| format!("rejected by {} check {}: {}", r.stage, r.check, r.detail))
+    v.rejection().map(Rejected::flag)
 }
 
 fn show_one<T: Artifact>(payload: &[u8]) -> serde_json::Value {
@@ -458,9 +457,6 @@ impl<T: DomainStage> Stage for Typed<T> {
         decode_settings::<T::Settings>(params)
             .map(|s| self.0.outputs(&s))
             .unwrap_or_default()
-    }
-    fn check(&self, params: &Params) -> Result<(), ParamError> {
-        resolve_settings::<T::Settings>(params).map(|_| ())
     }
     fn resolve(&self, given: &Params) -> Result<Params, ParamError> {
         resolve_settings::<T::Settings>(given)

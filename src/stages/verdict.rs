@@ -32,27 +32,36 @@ impl<T> Verdict<T> {
             Verdict::Rejected(r) => Err(r),
         }
     }
-
-    /// The irregularity flag this verdict raises in the run summary, if any.
-    pub fn flag(&self) -> Option<String> {
-        match self {
-            Verdict::Ok(_) => None,
-            Verdict::Rejected(r) => Some(format!(
-                "rejected by {} check {}: {}",
-                r.stage, r.check, r.detail
-            )),
-        }
-    }
 }
 
+/// Prefix of the flag a rejecting node raises; [`FlagKind::of`] reads it back.
+const REJECTED: &str = "rejected by ";
+/// Prefix of the flag a node raises when it passes an upstream rejection on.
+const PASSED_ON: &str = "not run: ";
+/// Prefix of a warning flag (the result is kept).
+const WARNING: &str = "warning: ";
+
 impl Rejected {
+    /// The flag raised by the node whose check rejected the design.
+    pub fn flag(&self) -> String {
+        format!(
+            "{REJECTED}{} check {}: {}",
+            self.stage, self.check, self.detail
+        )
+    }
+
     /// The flag raised by a stage that passes an upstream rejection on.
     pub fn passed_on_flag(&self) -> String {
         format!(
-            "not run: design rejected upstream by {} ({})",
+            "{PASSED_ON}design rejected upstream by {} ({})",
             self.stage, self.check
         )
     }
+}
+
+/// A warning flag: the result is kept.
+pub fn warning_flag(text: &str) -> String {
+    format!("{WARNING}{text}")
 }
 
 /// What kind of irregularity flag a stage raised (by the fixed prefixes the stages write).
@@ -68,9 +77,9 @@ pub enum FlagKind {
 
 impl FlagKind {
     pub fn of(flag: &str) -> FlagKind {
-        if flag.starts_with("rejected by ") {
+        if flag.starts_with(REJECTED) {
             FlagKind::Rejected
-        } else if flag.starts_with("not run: ") {
+        } else if flag.starts_with(PASSED_ON) {
             FlagKind::PassedOn
         } else {
             FlagKind::Warning

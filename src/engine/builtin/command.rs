@@ -23,6 +23,7 @@
 //! stdout and stderr go to one log kept with the record; a non-zero exit fails the node and
 //! the error shows the log's last lines.
 use crate::engine::params::{ParamValue, Params};
+use crate::engine::settings::ENV_CAPTURED;
 use crate::engine::stage::{
     InputSpec, Inputs, OutputSpec, Outputs, ParamError, Stage, StageCtx, StageError, export_stem,
     write_export,
@@ -34,9 +35,6 @@ use std::time::{Duration, Instant};
 /// `PATH` of a command whose `env` does not set one: fixed, so the key does not depend on
 /// the PATH of whoever ran `dag` (a code default, shown by `dag explain`).
 pub const DEFAULT_PATH: &str = "/usr/local/bin:/usr/bin:/bin";
-
-/// Top-level setting holding the captured `pass_env` values (see the module docs).
-pub const ENV_CAPTURED: &str = crate::engine::settings::ENV_CAPTURED;
 
 /// Setting holding the resolved program: `{ path, blake3 }` (see [`program_identity`]).
 pub const PROGRAM: &str = "program";

@@ -305,11 +305,39 @@ pub fn run_stage(r: &StageRun<'_>, inputs: &Inputs, blobs: &Blobs) -> Result<Ran
     })
 }
 
+/// Prefix of scratch roots: `dag-scratch-<pid>-<random>` under the system temp dir.
+const SCRATCH_PREFIX: &str = "dag-scratch-";
+
 /// A fresh scratch root for stages, **outside the store** (under the system temp dir, or
 /// `TMPDIR`), so a command that deletes `../..` of its working directory cannot reach the
-/// cache. Removed when dropped.
+/// cache. Removed when dropped; roots left by a killed process (its pid no longer running)
+/// are swept first, as the store sweeps its `tmp/`.
 pub fn scratch_root() -> std::io::Result<tempfile::TempDir> {
+    let tmp = std::env::temp_dir();
+    sweep_dead_scratch(&tmp);
     tempfile::Builder::new()
-        .prefix("dag-scratch-")
-        .tempdir_in(std::env::temp_dir())
+        .prefix(&format!("{SCRATCH_PREFIX}{}-", std::process::id()))
+        .tempdir_in(tmp)
+}
+
+/// Removes `dag-scratch-<pid>-*` dirs whose process is gone (Linux: no `/proc/<pid>`).
+fn sweep_dead_scratch(tmp: &Path) {
+    if !Path::new("/proc/self").exists() {
+        return; // cannot tell live from dead here: leave them
+    }
+    let Ok(entries) = std::fs::read_dir(tmp) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let name = e.file_name();
+        let Some(rest) = name.to_str().and_then(|n| n.strip_prefix(SCRATCH_PREFIX)) else {
+            continue;
+        };
+        let Some(pid) = rest.split('-').next().and_then(|p| p.parse::<u32>().ok()) else {
+            continue;
+        };
+        if !Path::new(&format!("/proc/{pid}")).exists() {
+            let _ = std::fs::remove_dir_all(e.path());
+        }
+    }
 }

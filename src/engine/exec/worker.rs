@@ -44,8 +44,6 @@ pub const RESULT_FILE: &str = "result";
 pub const CANCEL_FILE: &str = "cancel";
 /// The worker process's output.
 pub const LOG_FILE: &str = "worker.log";
-/// The stage's scratch root.
-pub const SCRATCH_DIR: &str = "scratch";
 const JOB_MAGIC: &[u8; 4] = b"DAGJ";
 const RESULT_MAGIC: &[u8; 4] = b"DAGR";
 /// Version of both files' layout; bump it when [`JobFile`] or [`WorkerResult`] change.
@@ -224,7 +222,7 @@ pub fn run_job_dir(
                 std::thread::sleep(CANCEL_POLL);
             }
         });
-        let r = run_job(dir, &job, registry, &stop);
+        let r = run_job(&job, registry, &stop);
         finished.store(true, Ordering::Relaxed);
         r
     });
@@ -241,12 +239,7 @@ fn failed(error: String, log_tail: Option<String>, exit: WorkerExit) -> (WorkerR
     (result, exit)
 }
 
-fn run_job(
-    dir: &Path,
-    job: &JobFile,
-    registry: &Registry,
-    stop: &AtomicBool,
-) -> (WorkerResult, WorkerExit) {
+fn run_job(job: &JobFile, registry: &Registry, stop: &AtomicBool) -> (WorkerResult, WorkerExit) {
     let Some(stage) = registry.get(&job.stage) else {
         let error = format!(
             "this dag binary has no stage {:?} (node {}); scheduler and worker binaries differ",
@@ -290,19 +283,14 @@ fn run_job(
         }
         items.push((name.clone(), v));
     }
-    let scratch_dir = super::scratch_root();
-    let scratch = scratch_dir
-        .as_ref()
-        .map(|d| d.path().to_path_buf())
-        .unwrap_or_else(|_| dir.join(SCRATCH_DIR));
-    if let Err(e) = scratch_dir
-        .as_ref()
-        .map(|_| ())
-        .or_else(|_| std::fs::create_dir_all(&scratch))
-    {
-        let error = format!("{}: {e}", scratch.display());
-        return failed(error, None, WorkerExit::Failed);
-    }
+    let scratch_dir = match super::scratch_root() {
+        Ok(d) => d,
+        Err(e) => {
+            let error = format!("scratch dir in {}: {e}", std::env::temp_dir().display());
+            return failed(error, None, WorkerExit::Failed);
+        }
+    };
+    let scratch = scratch_dir.path().to_path_buf();
     let run = StageRun {
         path: &job.node,
         stage: &**stage,
