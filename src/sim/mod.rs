@@ -13,11 +13,15 @@
 //! - `contact/`: [`Collider`] shapes (ellipsoid, capsule, surface nodes) pressing into
 //!   [`Face`] layers: [`NormalLaw`] (linear or foam loading curve with hysteretic
 //!   unloading) over the local thickness, in series with a [`SoftLayer`]; [`Friction`];
+//! - `belt/`: seatbelt webbing ([`Belt`]): tension-only elements ([`WebbingLaw`]) between
+//!   [`BeltPoint`]s (anchors, sliprings with capstan friction, a retractor), in contact
+//!   with [`Obstacle`]s on bodies;
 //! - `curve.rs`: piecewise-linear [`Curve`]s (load curves, pulses, stress-strain);
 //! - `integration_parameters.rs`: the one [`IntegrationParameters`] struct;
 //! - `world.rs`: the [`World`], its stable time step and integrator; `error.rs`: the typed
 //!   [`SimError`] (NaN, energy growth, runaway penetration, unstable time step).
 
+mod belt;
 mod body;
 mod body_set;
 mod contact;
@@ -27,6 +31,7 @@ mod integration_parameters;
 mod joint;
 mod world;
 
+pub use belt::{Belt, BeltParams, BeltPoint, Obstacle, ObstacleShape, PointKind, Span, WebbingLaw};
 pub use body::{BodyStatus, MassProperties, RigidBody};
 pub use body_set::{BodyHandle, BodySet};
 pub use contact::{

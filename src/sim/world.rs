@@ -10,6 +10,7 @@
 
 use nalgebra::{Matrix3, UnitQuaternion};
 
+use super::belt::Belt;
 use super::body::{BodyStatus, RigidBody};
 use super::body_set::{BodyHandle, BodySet};
 use super::contact::{Cap, Collider, ColliderShape, ContactPair, Face, pair_forces, place_face};
@@ -59,6 +60,7 @@ pub struct World {
     pub colliders: Vec<Collider>,
     pub faces: Vec<Face>,
     pub pairs: Vec<ContactPair>,
+    pub belts: Vec<Belt>,
     /// Gravity multiplier over time (a `*LOAD_BODY_Z` curve).
     pub gravity_scale: Curve,
     pub time_ms: f64,
@@ -87,6 +89,7 @@ impl World {
             colliders: Vec::new(),
             faces: Vec::new(),
             pairs: Vec::new(),
+            belts: Vec::new(),
             gravity_scale: Curve::constant(1.0),
             time_ms: 0.0,
             gravity_work_j: 0.0,
@@ -121,6 +124,12 @@ impl World {
         self.faces.push(f);
     }
 
+    /// Add a belt.
+    pub fn add_belt(&mut self, b: Belt) {
+        self.prepared = false;
+        self.belts.push(b);
+    }
+
     /// Build the contact pairs (every collider with every face it touches on another body,
     /// one of the two dynamic) and record the initial kinetic energy.
     pub fn prepare(&mut self) {
@@ -145,13 +154,14 @@ impl World {
         self.prepared = true;
     }
 
-    /// Total kinetic energy of the dynamic bodies (J).
+    /// Total kinetic energy of the dynamic bodies and the belts' nodes (J).
     pub fn kinetic_energy_j(&self) -> f64 {
         self.bodies
             .iter()
             .filter(|(_, b)| b.is_dynamic())
             .map(|(_, b)| b.kinetic_energy_j())
-            .sum()
+            .sum::<f64>()
+            + self.belts.iter().map(Belt::kinetic_energy_j).sum::<f64>()
     }
 
     fn min_inertia(b: &RigidBody) -> f64 {
@@ -237,6 +247,14 @@ impl World {
                 format!("contact {} on {}", c.name, f.name),
             );
         }
+        for belt in &self.belts {
+            let (k, m, c) = belt.stable_oscillator();
+            consider(critical(k, m, c), format!("belt {} (webbing)", belt.name));
+            let d = belt.params.mass_damping_per_ms;
+            if d > 0.0 {
+                consider(2.0 / d, format!("mass damping of belt {}", belt.name));
+            }
+        }
         for (_, b) in self.bodies.iter() {
             let d = b.mass_damping_per_ms.max();
             if d > 0.0 {
@@ -297,6 +315,11 @@ impl World {
                 self.bodies[f.body].apply_force_at(&-force, at);
             }
         }
+        for belt in &mut self.belts {
+            belt.update_points(&self.bodies);
+            belt.flow();
+            belt.forces(&mut self.bodies, g, dt, t)?;
+        }
         // integrate
         let mut gravity_power = 0.0;
         let mut prescribed_power = 0.0;
@@ -331,6 +354,9 @@ impl World {
                     b.com_mm += b.velocity * dt;
                 }
             }
+        }
+        for belt in &mut self.belts {
+            gravity_power += belt.integrate(dt, g);
         }
         self.gravity_work_j += gravity_power * dt;
         self.prescribed_work_j += prescribed_power * dt;
@@ -386,7 +412,12 @@ impl World {
                 });
             }
         }
-        let bound = self.initial_kinetic_j + self.gravity_work_j + self.prescribed_work_j;
+        for belt in &self.belts {
+            ke += belt.kinetic_energy_j();
+        }
+        let retractors: f64 = self.belts.iter().map(|b| b.retractor_work_j).sum();
+        let bound =
+            self.initial_kinetic_j + self.gravity_work_j + self.prescribed_work_j + retractors;
         if ke > bound * (1.0 + p.energy_growth_tolerance) + 1e-6 {
             return Err(SimError::EnergyGrowth {
                 time_ms: t,

@@ -1,0 +1,107 @@
+//! Webbing flow through a slipring and out of a retractor, solved exactly each step: the
+//! amount of material that brings the element tensions to the friction limit (a slipring)
+//! or to the spool force (a retractor) at the current node positions.
+
+use super::law::WebbingLaw;
+
+/// Bisection steps of the flow solves (the bracket shrinks by 2^-48: far below a micron).
+const ITERATIONS: u32 = 48;
+
+/// Material (mm) that moves through a slipring into element `a` from element `b` (negative:
+/// from `a` into `b`) so that neither side's tension exceeds `ratio` times the other's.
+/// `la`, `lb` are the current lengths, `l0a`, `l0b` the unstretched ones; no element is
+/// left shorter than `l_min`.
+pub(crate) fn slipring(
+    law: &WebbingLaw,
+    la: f64,
+    l0a: f64,
+    lb: f64,
+    l0b: f64,
+    ratio: f64,
+    l_min: f64,
+) -> f64 {
+    let ta = |d: f64| law.tension(la / (l0a + d) - 1.0);
+    let tb = |d: f64| law.tension(lb / (l0b - d) - 1.0);
+    if ta(0.0) > ratio * tb(0.0) {
+        let hi = (l0b - l_min).max(0.0);
+        root(|d| ta(d) - ratio * tb(d), 0.0, hi)
+    } else if tb(0.0) > ratio * ta(0.0) {
+        let lo = -(l0a - l_min).max(0.0);
+        -root(|d| tb(-d) - ratio * ta(-d), 0.0, -lo)
+    } else {
+        0.0
+    }
+}
+
+/// Payout (mm, negative: reeled in) of a free retractor whose element has length `l` and
+/// unstretched length `l0`, to bring its tension to `force` (kN).
+pub(crate) fn retractor(law: &WebbingLaw, l: f64, l0: f64, force: f64, l_min: f64) -> f64 {
+    let t = |d: f64| law.tension(l / (l0 + d) - 1.0);
+    if t(0.0) > force {
+        // pay out until the tension falls to the spool force: bracket by doubling
+        let mut hi = l0.max(1.0);
+        while t(hi) > force && hi < 1e6 {
+            hi *= 2.0;
+        }
+        root(|d| t(d) - force, 0.0, hi)
+    } else if t(0.0) < force {
+        let hi = (l0 - l_min).max(0.0);
+        -root(|d| force - t(-d), 0.0, hi)
+    } else {
+        0.0
+    }
+}
+
+/// The `x` in `[lo, hi]` where the decreasing `g` crosses zero (`hi` when it stays positive).
+fn root(g: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    if g(hi) >= 0.0 {
+        return hi;
+    }
+    for _ in 0..ITERATIONS {
+        let m = 0.5 * (lo + hi);
+        if g(m) > 0.0 {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slipring_flow_leaves_tensions_at_the_capstan_ratio() {
+        let law = WebbingLaw::Linear { ea_kn: 100.0 };
+        // a: 10 mm stretched 2 %, b: 10 mm stretched 0.5 %
+        let (la, l0a, lb, l0b) = (10.2, 10.0, 10.05, 10.0);
+        let r: f64 = 1.5;
+        let d = slipring(&law, la, l0a, lb, l0b, r, 1e-3);
+        assert!(d > 0.0);
+        let ta = law.tension(la / (l0a + d) - 1.0);
+        let tb = law.tension(lb / (l0b - d) - 1.0);
+        assert!((ta - r * tb).abs() < 1e-9, "{ta} {tb}");
+        // within the ratio nothing moves; frictionless equalises
+        assert_eq!(slipring(&law, 10.1, 10.0, 10.1, 10.0, 1.0, 1e-3), 0.0);
+        let d = slipring(&law, la, l0a, lb, l0b, 1.0, 1e-3);
+        let ta = law.tension(la / (l0a + d) - 1.0);
+        let tb = law.tension(lb / (l0b - d) - 1.0);
+        assert!((ta - tb).abs() < 1e-9);
+        // mirrored
+        let d2 = slipring(&law, lb, l0b, la, l0a, 1.0, 1e-3);
+        assert!((d2 + d).abs() < 1e-9);
+    }
+
+    #[test]
+    fn retractor_brings_its_element_to_the_spool_force() {
+        let law = WebbingLaw::Linear { ea_kn: 100.0 };
+        let f = 0.014;
+        for (l, l0) in [(10.0, 9.0), (10.0, 10.5)] {
+            let d = retractor(&law, l, l0, f, 1e-3);
+            let t = law.tension(l / (l0 + d) - 1.0);
+            assert!((t - f).abs() < 1e-9, "{l} {l0}: {t}");
+        }
+    }
+}

@@ -1,0 +1,619 @@
+//! Seatbelt webbing for the multibody world (MADYMO / LS-DYNA 1-D belt style).
+//!
+//! A [`Belt`] runs through a list of [`BeltPoint`]s (first an anchor, then sliprings, last
+//! an anchor or a retractor); between two points a span of free nodes joined by
+//! tension-only elements ([`WebbingLaw`], engineering strain on each element's unstretched
+//! length). Nodes carry the webbing's mass per length (times an optional inertia scale for
+//! quasi-static runs; gravity always acts on the physical mass), mass damping and element
+//! damping (a fraction of critical), and press against [`Obstacle`]s with a penalty normal
+//! force and Coulomb friction that sticks exactly (the force that stops the relative
+//! tangential motion this step, if within `mu N`) or slides at `mu N`.
+//!
+//! Material is Lagrangian inside a span. It moves between spans only through a slipring,
+//! where each step the flow that brings the two adjacent elements' tensions within the
+//! capstan ratio `exp(mu theta)` (theta the wrap angle) is solved exactly; and out of a
+//! retractor, which holds its element at the spool force until the payout locks it. The
+//! element touching a point is split when it grows past 1.5 target lengths and merged into
+//! its neighbour below 0.5, so every element with a free node stays within the stable
+//! time step; the unstretched length of webbing is conserved through every flow and remesh
+//! except what the retractor pays out.
+
+mod flow;
+mod law;
+mod obstacle;
+mod point;
+
+pub use law::WebbingLaw;
+pub use obstacle::{Obstacle, ObstacleShape};
+pub use point::{BeltPoint, PointKind};
+
+use obstacle::PlacedObstacle;
+
+use crate::geom::na::V3;
+use crate::sim::{BodySet, SimError};
+
+/// Webbing properties and the numerical settings of a belt.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeltParams {
+    pub law: WebbingLaw,
+    /// Mass per length (kg/mm).
+    pub mass_per_length_kg_per_mm: f64,
+    /// Inertia multiplier on the node masses (1 for dynamics; larger for quasi-static runs).
+    pub mass_scale: f64,
+    /// Target element length (mm).
+    pub element_length_mm: f64,
+    /// Element damping, fraction of critical.
+    pub damping_ratio: f64,
+    /// Mass damping of the nodes (1/ms).
+    pub mass_damping_per_ms: f64,
+    /// Contact penalty per node (kN/mm).
+    pub contact_stiffness_kn_per_mm: f64,
+    /// Contact damping, fraction of critical of the node mass on the penalty.
+    pub contact_damping_ratio: f64,
+    /// Contact radius of a node (mm): half the webbing thickness.
+    pub contact_radius_mm: f64,
+}
+
+/// The free nodes between two belt points and the elements joining them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Span {
+    /// Free node positions (mm) and velocities (mm/ms).
+    pub nodes: Vec<V3>,
+    pub velocities: Vec<V3>,
+    /// Unstretched length of each element (mm): `nodes.len() + 1` of them, the first from
+    /// the span's start point.
+    pub l0: Vec<f64>,
+    /// Tension of each element at the last step (kN).
+    pub tension: Vec<f64>,
+    /// Obstacle each node pressed hardest at the last step and its depth (mm).
+    pub contact: Vec<Option<(usize, f64)>>,
+}
+
+impl Span {
+    /// Unstretched length of the span (mm).
+    pub fn webbing_mm(&self) -> f64 {
+        self.l0.iter().sum()
+    }
+}
+
+/// A belt in the world.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Belt {
+    pub name: String,
+    pub params: BeltParams,
+    pub points: Vec<BeltPoint>,
+    /// `points.len() - 1` spans, span `k` from point `k` to point `k + 1`.
+    pub spans: Vec<Span>,
+    pub obstacles: Vec<Obstacle>,
+    /// Work done on the webbing by the retractor's spool force (J).
+    pub retractor_work_j: f64,
+    forces: Vec<Vec<V3>>,
+}
+
+impl Belt {
+    /// A belt through `points` (world positions given by their bodies in `bodies`), each
+    /// span meshed along the polyline start, `via[k]`..., end, stress-free.
+    pub fn new(
+        name: impl Into<String>,
+        params: BeltParams,
+        mut points: Vec<BeltPoint>,
+        via: &[Vec<V3>],
+        obstacles: Vec<Obstacle>,
+        bodies: &BodySet,
+    ) -> Result<Self, SimError> {
+        let name = name.into();
+        if points.len() < 2 {
+            return Err(SimError::BadModel(format!(
+                "belt {name} needs at least two points"
+            )));
+        }
+        params
+            .law
+            .validate()
+            .map_err(|e| SimError::BadModel(format!("belt {name}: {e}")))?;
+        for p in &mut points {
+            let a = bodies[p.body].world_point(&p.local_mm);
+            p.position_mm = a;
+        }
+        // strap points start hanging toward the middle of their neighbours
+        for k in 0..points.len() {
+            if let Some(l) = points[k].strap_mm {
+                let a = points[k].position_mm;
+                let prev = points[k.saturating_sub(1)].position_mm;
+                let next = points[(k + 1).min(points.len() - 1)].position_mm;
+                let dir = ((prev + next) / 2.0 - a)
+                    .try_normalize(1e-9)
+                    .unwrap_or(V3::zeros());
+                points[k].position_mm = a + dir * l;
+            }
+        }
+        let le = params.element_length_mm;
+        let mut spans = Vec::new();
+        for k in 0..points.len() - 1 {
+            let mut poly = vec![points[k].position_mm];
+            if let Some(v) = via.get(k) {
+                poly.extend(v.iter().copied());
+            }
+            poly.push(points[k + 1].position_mm);
+            spans.push(mesh_polyline(&poly, le));
+        }
+        let forces = spans
+            .iter()
+            .map(|s| vec![V3::zeros(); s.nodes.len()])
+            .collect();
+        let mut b = Self {
+            name,
+            params,
+            points,
+            spans,
+            obstacles,
+            retractor_work_j: 0.0,
+            forces,
+        };
+        b.update_points(bodies);
+        Ok(b)
+    }
+
+    /// Unstretched webbing between the first and the last point (mm).
+    pub fn webbing_mm(&self) -> f64 {
+        self.spans.iter().map(Span::webbing_mm).sum()
+    }
+
+    /// Every position along the belt: point, span nodes, point, ...
+    pub fn path(&self) -> Vec<V3> {
+        let mut v = Vec::new();
+        for (k, s) in self.spans.iter().enumerate() {
+            v.push(self.points[k].position_mm);
+            v.extend(s.nodes.iter().copied());
+        }
+        v.push(self.points[self.points.len() - 1].position_mm);
+        v
+    }
+
+    /// Span `k` as a polyline from its start point to its end point.
+    pub fn span_path(&self, k: usize) -> Vec<V3> {
+        let mut v = vec![self.points[k].position_mm];
+        v.extend(self.spans[k].nodes.iter().copied());
+        v.push(self.points[k + 1].position_mm);
+        v
+    }
+
+    /// Kinetic energy of the nodes (J), at the scaled inertia.
+    pub fn kinetic_energy_j(&self) -> f64 {
+        let mut ke = 0.0;
+        for s in &self.spans {
+            for (i, v) in s.velocities.iter().enumerate() {
+                ke += 0.5 * self.inertia(s, i) * v.norm_squared();
+            }
+        }
+        ke
+    }
+
+    /// Physical mass (kg) of node `i` of span `s`.
+    fn mass(&self, s: &Span, i: usize) -> f64 {
+        self.params.mass_per_length_kg_per_mm * 0.5 * (s.l0[i] + s.l0[i + 1])
+    }
+
+    fn inertia(&self, s: &Span, i: usize) -> f64 {
+        self.mass(s, i) * self.params.mass_scale
+    }
+
+    /// Element damping coefficient (kN ms/mm): `2 zeta sqrt(k m)` with `k = EA / l0` and
+    /// the element's half mass `m = rho l0 / 2` (the same for every element length).
+    fn element_damping(&self) -> f64 {
+        let p = &self.params;
+        2.0 * p.damping_ratio
+            * (p.law.max_ea_kn() * p.mass_per_length_kg_per_mm * p.mass_scale * 0.5).sqrt()
+    }
+
+    /// Stiffness (kN/mm), mass (kg) and damping (kN ms/mm) of the stiffest node oscillator:
+    /// a node of the lightest admitted mass between two elements of the shortest admitted
+    /// length, on the contact penalty.
+    pub fn stable_oscillator(&self) -> (f64, f64, f64) {
+        let p = &self.params;
+        let lmin = 0.5 * p.element_length_mm;
+        let k = 4.0 * p.law.max_ea_kn() / lmin + p.contact_stiffness_kn_per_mm;
+        let m = p.mass_per_length_kg_per_mm * p.mass_scale * lmin;
+        let c = 4.0 * self.element_damping()
+            + 2.0 * p.contact_damping_ratio * (p.contact_stiffness_kn_per_mm * m).sqrt();
+        (k, m, c)
+    }
+
+    /// Positions and velocities of the points from their bodies (strap points along the
+    /// last pull on them).
+    pub(crate) fn update_points(&mut self, bodies: &BodySet) {
+        let n = self.points.len();
+        for k in 0..n {
+            let b = &bodies[self.points[k].body];
+            let a = b.world_point(&self.points[k].local_mm);
+            let p = &mut self.points[k];
+            p.position_mm = match p.strap_mm {
+                Some(l) => {
+                    let dir = p.force_kn.try_normalize(1e-12).unwrap_or_else(|| {
+                        (p.position_mm - a)
+                            .try_normalize(1e-9)
+                            .unwrap_or(V3::zeros())
+                    });
+                    a + dir * l
+                }
+                None => a,
+            };
+            p.velocity = b.point_velocity(&p.position_mm);
+        }
+        for k in 0..n {
+            let prev = (k > 0).then(|| self.neighbour(k, false));
+            let next = (k + 1 < n).then(|| self.neighbour(k, true));
+            let at = self.points[k].position_mm;
+            self.points[k].wrap_rad = match (prev, next) {
+                (Some(a), Some(b)) => {
+                    let (u, w) = ((a - at).try_normalize(1e-9), (b - at).try_normalize(1e-9));
+                    match (u, w) {
+                        (Some(u), Some(w)) => {
+                            std::f64::consts::PI - u.dot(&w).clamp(-1.0, 1.0).acos()
+                        }
+                        _ => 0.0,
+                    }
+                }
+                _ => 0.0,
+            };
+        }
+    }
+
+    /// The position next to point `k` along the belt, after it (`forward`) or before it.
+    fn neighbour(&self, k: usize, forward: bool) -> V3 {
+        if forward {
+            let s = &self.spans[k];
+            s.nodes
+                .first()
+                .copied()
+                .unwrap_or(self.points[k + 1].position_mm)
+        } else {
+            let s = &self.spans[k - 1];
+            s.nodes
+                .last()
+                .copied()
+                .unwrap_or(self.points[k - 1].position_mm)
+        }
+    }
+
+    /// Flow through every slipring and out of the retractor, then remesh the elements at
+    /// the points.
+    pub(crate) fn flow(&mut self) {
+        let le = self.params.element_length_mm;
+        let l_min = 1e-3 * le;
+        let n = self.points.len();
+        for k in 1..n {
+            let at = self.points[k].position_mm;
+            match self.points[k].kind.clone() {
+                PointKind::Slipring { friction } if k + 1 < n => {
+                    let la = (at - self.neighbour(k, false)).norm();
+                    let lb = (self.neighbour(k, true) - at).norm();
+                    let ratio = (friction * self.points[k].wrap_rad).exp();
+                    let (sa, sb) = self.spans.split_at_mut(k);
+                    let (a, b) = (&mut sa[k - 1], &mut sb[0]);
+                    let ia = a.l0.len() - 1;
+                    let d =
+                        flow::slipring(&self.params.law, la, a.l0[ia], lb, b.l0[0], ratio, l_min);
+                    a.l0[ia] += d;
+                    b.l0[0] -= d;
+                }
+                PointKind::Retractor {
+                    spool_force_kn,
+                    lock_payout_mm,
+                } if k + 1 == n && !self.points[k].locked => {
+                    let l = (at - self.neighbour(k, false)).norm();
+                    let s = &mut self.spans[k - 1];
+                    let i = s.l0.len() - 1;
+                    let mut d =
+                        flow::retractor(&self.params.law, l, s.l0[i], spool_force_kn, l_min);
+                    let p = &mut self.points[k];
+                    if let Some(lock) = lock_payout_mm
+                        && p.payout_mm + d >= lock
+                    {
+                        d = (lock - p.payout_mm).max(0.0);
+                        p.locked = true;
+                    }
+                    s.l0[i] += d;
+                    p.payout_mm += d;
+                    self.retractor_work_j -= spool_force_kn * d;
+                }
+                _ => {}
+            }
+        }
+        for k in 0..self.spans.len() {
+            let (a, b) = (self.points[k].clone(), self.points[k + 1].clone());
+            remesh(&mut self.spans[k], le, &a, &b);
+        }
+        for (k, s) in self.spans.iter().enumerate() {
+            self.forces[k].resize(s.nodes.len(), V3::zeros());
+        }
+    }
+
+    /// Node forces (element tension and damping, gravity on the physical mass, mass damping,
+    /// contact) and their reactions on the points' and the obstacles' bodies.
+    pub(crate) fn forces(
+        &mut self,
+        bodies: &mut BodySet,
+        gravity: V3,
+        dt: f64,
+        time_ms: f64,
+    ) -> Result<(), SimError> {
+        let c_el = self.element_damping();
+        let law = self.params.law.clone();
+        for p in &mut self.points {
+            p.force_kn = V3::zeros();
+        }
+        let placed: Vec<PlacedObstacle> = self.obstacles.iter().map(|o| o.place(bodies)).collect();
+        let np = self.points.len();
+        for k in 0..np - 1 {
+            let mut f = std::mem::take(&mut self.forces[k]);
+            f.clear();
+            let s = &self.spans[k];
+            for i in 0..s.nodes.len() {
+                f.push(
+                    gravity * self.mass(s, i)
+                        - s.velocities[i] * (self.params.mass_damping_per_ms * self.inertia(s, i)),
+                );
+            }
+            let (pa, pb) = (&self.points[k], &self.points[k + 1]);
+            let pos = |j: usize| -> V3 {
+                if j == 0 {
+                    pa.position_mm
+                } else if j == s.nodes.len() + 1 {
+                    pb.position_mm
+                } else {
+                    s.nodes[j - 1]
+                }
+            };
+            let vel = |j: usize| -> V3 {
+                if j == 0 {
+                    pa.velocity
+                } else if j == s.nodes.len() + 1 {
+                    pb.velocity
+                } else {
+                    s.velocities[j - 1]
+                }
+            };
+            // an element at a slipring or a free retractor has material flowing through its
+            // end: the point's velocity is not the material's, so it gets no damping
+            let flows = |p: &BeltPoint| match p.kind {
+                PointKind::Anchor => false,
+                PointKind::Slipring { .. } => true,
+                PointKind::Retractor { .. } => !p.locked,
+            };
+            let (damp_first, damp_last) = (!flows(pa), !flows(pb));
+            let mut tension = Vec::with_capacity(s.l0.len());
+            let (mut fa, mut fb) = (V3::zeros(), V3::zeros());
+            for e in 0..s.l0.len() {
+                let d = pos(e + 1) - pos(e);
+                let l = d.norm();
+                let strain = l / s.l0[e] - 1.0;
+                let mut t = 0.0;
+                if strain > 0.0 && l > 1e-12 {
+                    let u = d / l;
+                    let damped = (e > 0 || damp_first) && (e + 1 < s.l0.len() || damp_last);
+                    let rate = if damped {
+                        (vel(e + 1) - vel(e)).dot(&u)
+                    } else {
+                        0.0
+                    };
+                    t = (law.tension(strain) + c_el * rate).max(0.0);
+                    let fe = u * t;
+                    if e == 0 {
+                        fa += fe;
+                    } else {
+                        f[e - 1] += fe;
+                    }
+                    if e + 1 == s.l0.len() {
+                        fb -= fe;
+                    } else {
+                        f[e] -= fe;
+                    }
+                }
+                tension.push(t);
+            }
+            self.spans[k].tension = tension;
+            self.points[k].force_kn += fa;
+            self.points[k + 1].force_kn += fb;
+            self.forces[k] = f;
+        }
+        // contact
+        let p = &self.params;
+        let (kc, rc) = (p.contact_stiffness_kn_per_mm, p.contact_radius_mm);
+        for k in 0..np - 1 {
+            let mut f = std::mem::take(&mut self.forces[k]);
+            let s = &self.spans[k];
+            let mut contact = vec![None; s.nodes.len()];
+            for i in 0..s.nodes.len() {
+                let x = s.nodes[i];
+                let m = self.inertia(s, i);
+                let cc = 2.0 * p.contact_damping_ratio * (kc * m).sqrt();
+                let other = f[i];
+                let mut total = V3::zeros();
+                for (oi, po) in placed.iter().enumerate() {
+                    let Some((dist, n)) = po.distance(&x, rc) else {
+                        continue;
+                    };
+                    let depth = rc - dist;
+                    if depth <= 0.0 {
+                        continue;
+                    }
+                    let ob = &self.obstacles[oi];
+                    let body = &bodies[ob.body];
+                    let vrel = s.velocities[i] - body.point_velocity(&x);
+                    let vn = vrel.dot(&n);
+                    let fnorm = (kc * depth - cc * vn).max(0.0);
+                    let vt = vrel - n * vn;
+                    let other_t = other - n * other.dot(&n);
+                    let need = -(vt * (m / dt) + other_t);
+                    let cap = ob.friction * fnorm;
+                    let ff = if need.norm() <= cap {
+                        need
+                    } else {
+                        need * (cap / need.norm())
+                    };
+                    let fc = n * fnorm + ff;
+                    total += fc;
+                    bodies[ob.body].apply_force_at(&-fc, &x);
+                    if contact[i].is_none_or(|(_, d): (usize, f64)| depth > d) {
+                        contact[i] = Some((oi, depth));
+                    }
+                }
+                f[i] += total;
+            }
+            self.spans[k].contact = contact;
+            self.forces[k] = f;
+        }
+        for pt in &self.points {
+            bodies[pt.body].apply_force_at(&pt.force_kn, &pt.position_mm);
+        }
+        for s in &self.spans {
+            if s.nodes
+                .iter()
+                .chain(s.velocities.iter())
+                .any(|v| !v.iter().all(|c| c.is_finite()))
+            {
+                return Err(SimError::NotFinite {
+                    time_ms,
+                    body: format!("belt {}", self.name),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Advance the nodes by `dt` (semi-implicit Euler); returns the power of gravity (kN
+    /// mm/ms) over the step.
+    pub(crate) fn integrate(&mut self, dt: f64, gravity: V3) -> f64 {
+        let mut power = 0.0;
+        for k in 0..self.spans.len() {
+            let n = self.spans[k].nodes.len();
+            for i in 0..n {
+                let (m, mi) = {
+                    let s = &self.spans[k];
+                    (self.mass(s, i), self.inertia(s, i))
+                };
+                let f = self.forces[k][i];
+                let s = &mut self.spans[k];
+                let v_old = s.velocities[i];
+                s.velocities[i] += f * (dt / mi);
+                power += m * gravity.dot(&(v_old + s.velocities[i])) * 0.5;
+                s.nodes[i] += s.velocities[i] * dt;
+            }
+        }
+        power
+    }
+
+    /// Mesh smoothing after a routing run (paper Fig. A15): every span's nodes redistributed
+    /// at equal arc length along its current path, its webbing shared in proportion, at
+    /// rest; the span's unstretched length is unchanged.
+    pub fn smooth(&mut self) {
+        let le = self.params.element_length_mm;
+        for k in 0..self.spans.len() {
+            let poly = self.span_path(k);
+            let total = self.spans[k].webbing_mm();
+            let mut s = mesh_polyline(&poly, le);
+            let len: f64 = s.l0.iter().sum();
+            for l in &mut s.l0 {
+                *l *= total / len;
+            }
+            self.spans[k] = s;
+            self.forces[k] = vec![V3::zeros(); self.spans[k].nodes.len()];
+        }
+    }
+}
+
+/// A span along a polyline: equal elements of about `le` (at least one), stress-free, at rest.
+fn mesh_polyline(poly: &[V3], le: f64) -> Span {
+    let seg: Vec<f64> = poly.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+    let total: f64 = seg.iter().sum();
+    let n = ((total / le).round() as usize).max(1);
+    let step = total / n as f64;
+    let mut nodes = Vec::with_capacity(n - 1);
+    let (mut j, mut acc) = (0usize, 0.0);
+    for i in 1..n {
+        let target = step * i as f64;
+        while j + 1 < seg.len() && acc + seg[j] < target {
+            acc += seg[j];
+            j += 1;
+        }
+        let t = if seg[j] > 0.0 {
+            (target - acc) / seg[j]
+        } else {
+            0.0
+        };
+        nodes.push(poly[j] + (poly[j + 1] - poly[j]) * t.clamp(0.0, 1.0));
+    }
+    let mut pts = vec![poly[0]];
+    pts.extend(nodes.iter().copied());
+    pts.push(poly[poly.len() - 1]);
+    let l0: Vec<f64> = pts
+        .windows(2)
+        .map(|w| (w[1] - w[0]).norm().max(1e-6))
+        .collect();
+    Span {
+        velocities: vec![V3::zeros(); nodes.len()],
+        contact: vec![None; nodes.len()],
+        tension: vec![0.0; l0.len()],
+        nodes,
+        l0,
+    }
+}
+
+/// Split an end element longer than 1.5 `le`, merge one shorter than 0.5 `le` into its
+/// neighbour (interior elements keep their material).
+fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint) {
+    // end at b
+    loop {
+        let i = s.l0.len() - 1;
+        if s.l0[i] > 1.5 * le {
+            // only flow grows an end element: the new node takes the material's velocity,
+            // its neighbour's
+            let (prev, vprev) = match s.nodes.last() {
+                Some(x) => (*x, *s.velocities.last().unwrap_or(&V3::zeros())),
+                None => (a.position_mm, a.velocity),
+            };
+            s.nodes.push((prev + b.position_mm) / 2.0);
+            s.velocities.push(vprev);
+            s.contact.push(None);
+            let half = s.l0[i] / 2.0;
+            s.l0[i] = half;
+            s.l0.push(half);
+            s.tension.push(s.tension[i]);
+        } else if s.l0[i] < 0.5 * le && !s.nodes.is_empty() {
+            s.nodes.pop();
+            s.velocities.pop();
+            s.contact.pop();
+            let l = s.l0.pop().unwrap_or(0.0);
+            s.l0[i - 1] += l;
+            s.tension.pop();
+        } else {
+            break;
+        }
+    }
+    // end at a
+    loop {
+        if s.l0[0] > 1.5 * le {
+            let (next, vnext) = match s.nodes.first() {
+                Some(x) => (*x, s.velocities[0]),
+                None => (b.position_mm, b.velocity),
+            };
+            s.nodes.insert(0, (a.position_mm + next) / 2.0);
+            s.velocities.insert(0, vnext);
+            s.contact.insert(0, None);
+            let half = s.l0[0] / 2.0;
+            s.l0[0] = half;
+            s.l0.insert(0, half);
+            s.tension.insert(0, s.tension[0]);
+        } else if s.l0[0] < 0.5 * le && !s.nodes.is_empty() {
+            s.nodes.remove(0);
+            s.velocities.remove(0);
+            s.contact.remove(0);
+            let l = s.l0.remove(0);
+            s.l0[0] += l;
+            s.tension.remove(0);
+        } else {
+            break;
+        }
+    }
+}

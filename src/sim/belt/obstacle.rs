@@ -1,0 +1,243 @@
+//! What webbing presses against: an ellipsoid, a capsule or a convex polygon fixed to a body,
+//! with the signed distance of a point to it and the outward normal there.
+
+use crate::geom::na::{Q, V3};
+use crate::sim::{BodyHandle, BodySet};
+
+/// An obstacle shape in its body's reference frame.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ObstacleShape {
+    /// Ellipsoid: centre, orientation of its axes, semi-axes (mm).
+    Ellipsoid {
+        centre_mm: V3,
+        rotation: Q,
+        semi_axes_mm: V3,
+    },
+    /// Capsule: segment end points and radius (mm).
+    Capsule {
+        p0_mm: V3,
+        p1_mm: V3,
+        radius_mm: f64,
+    },
+    /// Convex polygon, counter-clockwise about its outward normal; a point up to `depth_mm`
+    /// behind it is pushed out through the front (a thin guide wall or a cushion top).
+    Polygon { vertices_mm: Vec<V3>, depth_mm: f64 },
+}
+
+/// A shape on a body that the webbing contacts, with its friction coefficient.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Obstacle {
+    pub name: String,
+    pub body: BodyHandle,
+    pub shape: ObstacleShape,
+    /// Coulomb friction coefficient webbing on this surface.
+    pub friction: f64,
+}
+
+/// An obstacle placed in the world for one step.
+#[derive(Debug, Clone)]
+pub(crate) enum Placed {
+    Ellipsoid { c: V3, r: Q, semi: V3 },
+    Capsule { p0: V3, p1: V3, radius: f64 },
+    Polygon { v: Vec<V3>, n: V3, depth: f64 },
+}
+
+/// Bounding sphere (centre, radius) and the placed shape.
+#[derive(Debug, Clone)]
+pub(crate) struct PlacedObstacle {
+    pub centre: V3,
+    pub radius: f64,
+    pub shape: Placed,
+}
+
+impl Obstacle {
+    /// The shape at the body's current pose.
+    pub(crate) fn place(&self, bodies: &BodySet) -> PlacedObstacle {
+        let b = &bodies[self.body];
+        match &self.shape {
+            ObstacleShape::Ellipsoid {
+                centre_mm,
+                rotation,
+                semi_axes_mm,
+            } => PlacedObstacle {
+                centre: b.world_point(centre_mm),
+                radius: semi_axes_mm.max(),
+                shape: Placed::Ellipsoid {
+                    c: b.world_point(centre_mm),
+                    r: b.rotation * rotation,
+                    semi: *semi_axes_mm,
+                },
+            },
+            ObstacleShape::Capsule {
+                p0_mm,
+                p1_mm,
+                radius_mm,
+            } => {
+                let (p0, p1) = (b.world_point(p0_mm), b.world_point(p1_mm));
+                PlacedObstacle {
+                    centre: (p0 + p1) / 2.0,
+                    radius: (p1 - p0).norm() / 2.0 + radius_mm,
+                    shape: Placed::Capsule {
+                        p0,
+                        p1,
+                        radius: *radius_mm,
+                    },
+                }
+            }
+            ObstacleShape::Polygon {
+                vertices_mm,
+                depth_mm,
+            } => {
+                let v: Vec<V3> = vertices_mm.iter().map(|p| b.world_point(p)).collect();
+                let centre = v.iter().sum::<V3>() / v.len() as f64;
+                let radius = v.iter().map(|p| (p - centre).norm()).fold(0.0, f64::max);
+                let n = (v[1] - v[0]).cross(&(v[2] - v[0])).normalize();
+                PlacedObstacle {
+                    centre,
+                    radius: radius.max(*depth_mm),
+                    shape: Placed::Polygon {
+                        v,
+                        n,
+                        depth: *depth_mm,
+                    },
+                }
+            }
+        }
+    }
+}
+
+impl PlacedObstacle {
+    /// Signed distance (mm, negative inside) of `p` and the outward normal, when `p` is
+    /// within `reach` of the surface (`None` farther out or, for a polygon, outside its
+    /// prism). The ellipsoid's is the first-order distance `(|s| - 1) / |grad |s||` with
+    /// `s` the point in unit-sphere coordinates: exact on a sphere and at the surface.
+    pub fn distance(&self, p: &V3, reach: f64) -> Option<(f64, V3)> {
+        if (p - self.centre).norm() > self.radius + reach {
+            return None;
+        }
+        match &self.shape {
+            Placed::Ellipsoid { c, r, semi } => {
+                let q = r.inverse_transform_vector(&(p - c));
+                let s = q.component_div(semi);
+                let ns = s.norm();
+                if ns < 1e-9 {
+                    let k = semi.imin();
+                    let mut e = V3::zeros();
+                    e[k] = 1.0;
+                    return Some((-semi[k], r.transform_vector(&e)));
+                }
+                let g = s.component_div(semi) / ns;
+                let gn = g.norm();
+                let d = (ns - 1.0) / gn;
+                (d <= reach).then(|| (d, r.transform_vector(&(g / gn))))
+            }
+            Placed::Capsule { p0, p1, radius } => {
+                let u = p1 - p0;
+                let t = ((p - p0).dot(&u) / u.norm_squared().max(1e-12)).clamp(0.0, 1.0);
+                let a = p0 + u * t;
+                let w = p - a;
+                let l = w.norm();
+                let d = l - radius;
+                if d > reach {
+                    return None;
+                }
+                let n = if l > 1e-9 {
+                    w / l
+                } else {
+                    u.cross(&V3::x()).try_normalize(1e-9).unwrap_or(V3::z())
+                };
+                Some((d, n))
+            }
+            Placed::Polygon { v, n, depth } => {
+                let h = n.dot(&(p - v[0]));
+                if h > reach || h < -depth {
+                    return None;
+                }
+                let inside = (0..v.len()).all(|i| {
+                    let a = v[i];
+                    let b = v[(i + 1) % v.len()];
+                    (b - a).cross(&(p - a)).dot(n) >= 0.0
+                });
+                inside.then_some((h, *n))
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::RigidBody;
+
+    fn placed(shape: ObstacleShape) -> PlacedObstacle {
+        let mut bodies = BodySet::default();
+        let h = bodies.insert(RigidBody::fixed("g", V3::new(1.0, 2.0, 3.0), Q::identity()));
+        Obstacle {
+            name: "o".into(),
+            body: h,
+            shape,
+            friction: 0.0,
+        }
+        .place(&bodies)
+    }
+
+    #[test]
+    fn sphere_distance_is_exact_and_ellipsoid_exact_on_its_axes() {
+        let s = placed(ObstacleShape::Ellipsoid {
+            centre_mm: V3::zeros(),
+            rotation: Q::identity(),
+            semi_axes_mm: V3::new(50.0, 50.0, 50.0),
+        });
+        let (d, n) = s
+            .distance(&V3::new(1.0 + 30.0, 2.0 + 40.0, 3.0), 10.0)
+            .unwrap();
+        assert!((d - 0.0).abs() < 1e-9, "{d}");
+        assert!((n - V3::new(0.6, 0.8, 0.0)).norm() < 1e-12);
+        let e = placed(ObstacleShape::Ellipsoid {
+            centre_mm: V3::zeros(),
+            rotation: Q::identity(),
+            semi_axes_mm: V3::new(80.0, 40.0, 20.0),
+        });
+        // on an axis the first-order distance is exact
+        let (d, n) = e.distance(&V3::new(1.0, 2.0 + 37.0, 3.0), 10.0).unwrap();
+        assert!((d + 3.0).abs() < 1e-9, "{d}");
+        assert!((n - V3::y()).norm() < 1e-12);
+        assert!(e.distance(&V3::new(1.0, 2.0, 3.0 + 35.0), 10.0).is_none());
+    }
+
+    #[test]
+    fn capsule_and_polygon_distances() {
+        let c = placed(ObstacleShape::Capsule {
+            p0_mm: V3::zeros(),
+            p1_mm: V3::new(100.0, 0.0, 0.0),
+            radius_mm: 20.0,
+        });
+        let (d, n) = c
+            .distance(&V3::new(1.0 + 50.0, 2.0, 3.0 + 18.0), 5.0)
+            .unwrap();
+        assert!((d + 2.0).abs() < 1e-12 && (n - V3::z()).norm() < 1e-12);
+        let (d, _) = c.distance(&V3::new(1.0 - 25.0, 2.0, 3.0), 10.0).unwrap();
+        assert!((d - 5.0).abs() < 1e-12);
+        let p = placed(ObstacleShape::Polygon {
+            vertices_mm: vec![
+                V3::zeros(),
+                V3::new(10.0, 0.0, 0.0),
+                V3::new(10.0, 10.0, 0.0),
+                V3::new(0.0, 10.0, 0.0),
+            ],
+            depth_mm: 3.0,
+        });
+        let (d, n) = p
+            .distance(&V3::new(1.0 + 5.0, 2.0 + 5.0, 3.0 - 1.0), 1.0)
+            .unwrap();
+        assert!((d + 1.0).abs() < 1e-12 && (n - V3::z()).norm() < 1e-12);
+        assert!(
+            p.distance(&V3::new(1.0 + 5.0, 2.0 + 5.0, 3.0 - 4.0), 1.0)
+                .is_none()
+        );
+        assert!(
+            p.distance(&V3::new(1.0 + 15.0, 2.0 + 5.0, 3.0), 1.0)
+                .is_none()
+        );
+    }
+}
