@@ -133,6 +133,22 @@ pub fn sagittal_outlines(
         .collect()
 }
 
+/// Each shape's outline in the frontal plane (Y, Z), as the paper's front views.
+pub fn frontal_outlines(
+    model: &OccupantModel,
+    state: &OccupantState,
+) -> Vec<(usize, Vec<[f64; 2]>)> {
+    tessellate(model, state)
+        .into_iter()
+        .map(|m| {
+            (
+                m.segment,
+                hull(m.points.iter().map(|p| [p[1], p[2]]).collect()),
+            )
+        })
+        .collect()
+}
+
 /// The Fig. 12 style drawing: occupant outline over booster and bench, the PSIS target gap
 /// marked. `outlines` are extra closed outlines (booster body, bench blocks) to draw.
 pub fn svg_placement(

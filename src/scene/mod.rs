@@ -8,19 +8,28 @@
 //!   settling constraints;
 //! - `pelvis_seating`: the documented pre-settle step that seats the pelvis;
 //! - `settle`: pipeline step 4, the settling run and its measurements;
-//! - `settle_settings`: every number of settling, sourced or marked as an estimate.
+//! - `settle_settings`: every number of settling, sourced or marked as an estimate;
+//! - `route`: pipeline step 5, the belt routing run (Table A4) and the routed belt;
+//! - `belt_fit`: the routed belt's fit measures and flags;
+//! - `route_settings`: every number of routing, sourced or marked as an estimate.
 //!
 //! Neither domain module knows the other; this one knows both, and `sim`.
 
+mod belt_fit;
 mod occupant_bodies;
 mod pelvis_seating;
+mod route;
+mod route_settings;
 mod seat_faces;
 mod seat_geometry;
 mod settle;
 mod settle_settings;
 
+pub use belt_fit::{BeltFit, BeltFlag};
 pub use occupant_bodies::{OCCUPANT_GROUP, OccupantBodies, add_occupant, settle_body_of};
 pub use pelvis_seating::{Seating, seat_pelvis, shape_face_gap};
+pub use route::{ROUTING_SEGMENTS, RouteError, RouteFrame, Routed, RoutedPoint, RoutedSpan, route};
+pub use route_settings::RouteSettings;
 pub use seat_faces::{FaceKind, SeatFace, booster_law, booster_nodes, seat_faces};
 pub use seat_geometry::seat_geometry;
 pub use settle::{

@@ -316,7 +316,7 @@ impl World {
             }
         }
         for belt in &mut self.belts {
-            belt.update_points(&self.bodies);
+            belt.update_points(&self.bodies, dt);
             belt.flow();
             belt.forces(&mut self.bodies, g, dt, t)?;
         }

@@ -63,6 +63,7 @@ fn drag(mu: f64) -> f64 {
         contact_stiffness_kn_per_mm: 2.0,
         contact_damping_ratio: 0.5,
         contact_radius_mm: 0.5,
+        strap_speed_mm_per_ms: 1.0,
     };
     let belt = Belt::new("b", params, points, &[via], vec![cylinder], &w.bodies).unwrap();
     w.add_belt(belt);

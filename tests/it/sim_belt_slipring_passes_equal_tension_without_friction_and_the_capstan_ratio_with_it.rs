@@ -22,6 +22,7 @@ fn params() -> BeltParams {
         contact_stiffness_kn_per_mm: 1.0,
         contact_damping_ratio: 0.2,
         contact_radius_mm: 0.5,
+        strap_speed_mm_per_ms: 1.0,
     }
 }
 

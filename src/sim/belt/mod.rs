@@ -52,6 +52,10 @@ pub struct BeltParams {
     pub contact_damping_ratio: f64,
     /// Contact radius of a node (mm): half the webbing thickness.
     pub contact_radius_mm: f64,
+    /// Fastest a point on a strap travels toward its equilibrium (mm/ms): the strap swings
+    /// to the webbing's pull at this rate instead of jumping (a massless point placed
+    /// explicitly would not be stable).
+    pub strap_speed_mm_per_ms: f64,
 }
 
 /// The free nodes between two belt points and the elements joining them.
@@ -85,7 +89,8 @@ pub struct Belt {
     /// `points.len() - 1` spans, span `k` from point `k` to point `k + 1`.
     pub spans: Vec<Span>,
     pub obstacles: Vec<Obstacle>,
-    /// Work done on the webbing by the retractor's spool force (J).
+    /// Work done on the webbing by the retractor's spool force and by points swinging on
+    /// their straps (J): what the world's energy bound adds for the belt.
     pub retractor_work_j: f64,
     forces: Vec<Vec<V3>>,
 }
@@ -150,8 +155,13 @@ impl Belt {
             retractor_work_j: 0.0,
             forces,
         };
-        b.update_points(bodies);
+        b.update_points(bodies, 0.0);
         Ok(b)
+    }
+
+    /// Signed distance (mm) of `x` to obstacle `o` at the bodies' current poses, if near.
+    pub fn debug_distance(&self, o: &Obstacle, x: &V3, bodies: &BodySet) -> Option<f64> {
+        o.place(bodies).distance(x, 1.0).map(|(d, _)| d)
     }
 
     /// Unstretched webbing between the first and the last point (mm).
@@ -221,24 +231,37 @@ impl Belt {
 
     /// Positions and velocities of the points from their bodies (strap points along the
     /// last pull on them).
-    pub(crate) fn update_points(&mut self, bodies: &BodySet) {
+    pub(crate) fn update_points(&mut self, bodies: &BodySet, dt: f64) {
         let n = self.points.len();
+        let travel = self.params.strap_speed_mm_per_ms * dt;
         for k in 0..n {
             let b = &bodies[self.points[k].body];
             let a = b.world_point(&self.points[k].local_mm);
             let p = &mut self.points[k];
-            p.position_mm = match p.strap_mm {
-                Some(l) => {
-                    let dir = p.force_kn.try_normalize(1e-12).unwrap_or_else(|| {
-                        (p.position_mm - a)
-                            .try_normalize(1e-9)
-                            .unwrap_or(V3::zeros())
-                    });
-                    a + dir * l
+            let before = p.position_mm;
+            p.velocity = b.point_velocity(&a);
+            if let Some(l) = p.strap_mm {
+                // hang along the last pull, swinging there at most `travel` per step
+                let now = (before - a).try_normalize(1e-9).unwrap_or(V3::zeros());
+                let want = p.force_kn.try_normalize(1e-12).unwrap_or(now);
+                let target = a + want * l;
+                let held = a + now * l;
+                let step = target - held;
+                let moved = if step.norm() > travel {
+                    held + step * (travel / step.norm())
+                } else {
+                    target
+                };
+                let dir = (moved - a).try_normalize(1e-9).unwrap_or(now);
+                p.position_mm = a + dir * l;
+                // the point pulls the webbing with -force: its swing does that work
+                self.retractor_work_j -= p.force_kn.dot(&(p.position_mm - held));
+                if dt > 0.0 {
+                    p.velocity += (p.position_mm - held) / dt;
                 }
-                None => a,
-            };
-            p.velocity = b.point_velocity(&p.position_mm);
+            } else {
+                p.position_mm = a;
+            }
         }
         for k in 0..n {
             let prev = (k > 0).then(|| self.neighbour(k, false));

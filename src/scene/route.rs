@@ -1,0 +1,700 @@
+//! Pipeline step 5, belt routing (paper: "Seatbelt Routing Simulation", Appendix F, Table
+//! A4), on the embedded solver: the settled occupant and the booster's cushion top as rigid
+//! surfaces, the webbing threaded through the design's guides (Table A6), tightened by the
+//! retractor while the occupant returns into it from 220 mm aft and 300 mm down, the
+//! buckle-side arm and the cushion top return at the end, the anchors travel from their
+//! stock to their final positions; then a hold to rest and the paper's post-processing
+//! (Fig. A15: nodes redistributed along each span, excess webbing left in the retractor).
+//!
+//! Points along the belt, outboard lap anchor first: SR5, SR4 (non-wide lap guides; a wide
+//! guide is the contact parts WC2, WC1 with the stock lap belt threaded through them), the
+//! buckle SR3 (a slipring on its stalk from the inboard lap anchor, along the pull), SR2
+//! (narrow guides), SR1 (unless the shoulder guide is free), the D-ring, the retractor.
+//! SR1 of a full booster is the adjustable guide of real high-back boosters: its height
+//! along the seatback is set `sr1_above_shoulder_mm` above the settled outboard
+//! mid-clavicle, its fore-aft and lateral offsets are Table II #19/#20; a flexible shoulder
+//! guide's leash is adjusted to reach that point from its base. Table A7 decides how each
+//! ring is held: rigid on the booster, or on a strap (the 20 mm fabric of a flexible lap
+//! guide, the leash) hanging along the webbing's pull.
+
+use serde::{Deserialize, Serialize};
+
+use super::belt_fit::{BeltFit, BeltFlag, measure};
+use super::route_settings::RouteSettings;
+use super::seat_faces::{FaceKind, seat_faces};
+use super::settle::Settled;
+use crate::booster::{AnchorPair, Attachment, Bench, Booster, GuideName};
+use crate::geom::ShapeKind;
+use crate::geom::na::{Q, V3, arr3, quat, v3};
+use crate::occupant::{OccupantModel, SegmentId};
+use crate::sim::{
+    Belt, BeltParams, BeltPoint, BodyHandle, BodyStatus, Curve, IntegrationParameters, Obstacle,
+    ObstacleShape, PointKind, RigidBody, SimError, WebbingLaw, World,
+};
+
+/// Occupant segments the routing uses (paper Appendix F: torso, thighs, the buckle-side
+/// arm, head and neck; not the outboard arm nor the lower legs).
+pub const ROUTING_SEGMENTS: [SegmentId; 9] = [
+    SegmentId::Pelvis,
+    SegmentId::Abdomen,
+    SegmentId::UpperTorso,
+    SegmentId::Neck,
+    SegmentId::Head,
+    SegmentId::ThighL,
+    SegmentId::ThighR,
+    SegmentId::UpperArmR,
+    SegmentId::LowerArmR,
+];
+
+/// One point of the routed belt.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RoutedPoint {
+    /// `lap-anchor`, Table A5 names (`SR1`...), `d-ring`, `retractor`.
+    pub name: String,
+    /// `anchor`, `slipring` or `retractor`.
+    pub kind: String,
+    /// What holds it: `bench`, `booster` or `strap` (hanging from `base_mm`).
+    pub held_by: String,
+    pub position_mm: [f64; 3],
+    /// Strap base and length (mm) for a point on a strap.
+    pub base_mm: Option<[f64; 3]>,
+    pub strap_mm: Option<f64>,
+    /// Slipring friction coefficient.
+    pub friction: f64,
+    /// Angle the webbing turns through here (deg).
+    pub wrap_deg: f64,
+}
+
+/// One span of the routed belt, between two consecutive points.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RoutedSpan {
+    pub from: String,
+    pub to: String,
+    /// Smoothed node path including both end points (mm).
+    pub path_mm: Vec<[f64; 3]>,
+    /// Unstretched webbing in the span (mm).
+    pub webbing_mm: f64,
+    /// Mean and largest element tension at rest (kN).
+    pub tension_kn: f64,
+    pub max_tension_kn: f64,
+}
+
+/// The belt at one instant of the routing run (for the Fig. 13 picture).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RouteFrame {
+    pub time_ms: f64,
+    /// Offset of the returning occupant from its settled position (mm).
+    pub occupant_offset_mm: [f64; 3],
+    /// Belt path, all spans (mm).
+    pub belt_mm: Vec<[f64; 3]>,
+}
+
+/// The routed belt of one settled design and lap-anchor variant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Routed {
+    pub points: Vec<RoutedPoint>,
+    pub spans: Vec<RoutedSpan>,
+    /// Table A6 guides the belt passes (rings always; WC1/WC2 when the webbing lies in
+    /// their channel), sorted.
+    pub sliprings: Vec<String>,
+    pub fit: BeltFit,
+    pub flags: Vec<BeltFlag>,
+    /// Webbing between the outboard lap anchor and the retractor (mm).
+    pub webbing_mm: f64,
+    /// Webbing paid out of (positive) or reeled into the retractor over the run (mm).
+    pub retractor_payout_mm: f64,
+    /// Tension at the retractor at rest (kN).
+    pub pretension_kn: f64,
+    /// Kinetic energy of the webbing at its physical mass at the end (mJ).
+    pub residual_ke_mj: f64,
+    pub dt_ms: f64,
+    pub steps: u64,
+    pub dt_limited_by: String,
+    pub frames: Vec<RouteFrame>,
+}
+
+/// Why a routing run could not be done.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RouteError {
+    #[error("setting {name} = {value}: {reason}")]
+    BadSetting {
+        name: String,
+        value: f64,
+        reason: &'static str,
+    },
+    #[error("solver: {0}")]
+    Solver(#[from] SimError),
+}
+
+/// A prescribed body that travels from `start` to `end` (world offsets of its reference
+/// frame) at constant speed over `[t0, t1]` ms, then rests; its reference frame is
+/// `origin + start` with `rotation`.
+fn mover(name: &str, origin: V3, rotation: Q, offset: V3, t0: f64, t1: f64) -> RigidBody {
+    let mut b = RigidBody::fixed(name, origin + offset, rotation);
+    let d = offset.norm();
+    if d > 0.0 {
+        let v = d / (t1 - t0);
+        let eps = 1e-6 * (t1 - t0);
+        let mut pts = Vec::new();
+        if t0 > 0.0 {
+            pts.push([0.0, 0.0]);
+            pts.push([t0, 0.0]);
+            pts.push([t0 + eps, v]);
+        } else {
+            pts.push([0.0, v]);
+        }
+        pts.push([t1, v]);
+        pts.push([t1 + eps, 0.0]);
+        b.status = BodyStatus::Prescribed {
+            axis: -offset / d,
+            velocity: Curve::new(pts).expect("ascending"),
+        };
+    }
+    b
+}
+
+/// The obstacle of a segment's contact shape, in the segment frame.
+fn shape_obstacle(
+    name: String,
+    body: BodyHandle,
+    s: &crate::geom::ContactShape,
+    mu: f64,
+) -> Obstacle {
+    let c = v3(s.centre_mm);
+    let r = quat(s.orientation_wxyz);
+    let shape = match s.kind {
+        ShapeKind::Ellipsoid { semi_axes_mm } => ObstacleShape::Ellipsoid {
+            centre_mm: c,
+            rotation: r,
+            semi_axes_mm: v3(semi_axes_mm),
+        },
+        ShapeKind::Capsule {
+            half_length_mm,
+            radius_mm,
+        } => {
+            let a = r.transform_vector(&V3::z()) * half_length_mm;
+            ObstacleShape::Capsule {
+                p0_mm: c - a,
+                p1_mm: c + a,
+                radius_mm,
+            }
+        }
+    };
+    Obstacle {
+        name,
+        body,
+        shape,
+        friction: mu,
+    }
+}
+
+/// Routes the belt of one design and lap-anchor pair. A solver failure is an error naming
+/// the time and the part (the stage records it as the variant's rejection).
+pub fn route(
+    model: &OccupantModel,
+    settled: &Settled,
+    booster: &Booster,
+    bench: &Bench,
+    anchors: &AnchorPair,
+    s: &RouteSettings,
+) -> Result<Routed, RouteError> {
+    s.validate()
+        .map_err(|(name, value, reason)| RouteError::BadSetting {
+            name,
+            value,
+            reason,
+        })?;
+    let mut w = World::new();
+    let ground = w.add_body(RigidBody::fixed("bench", V3::zeros(), Q::identity()));
+    let bt = &settled.booster_transform;
+    let (b_origin, b_rot) = (v3(bt.translation_mm), quat(bt.rotation_wxyz));
+    let booster_h = w.add_body(RigidBody::fixed("booster", b_origin, b_rot));
+    let to_world = |p: V3| b_origin + b_rot.transform_vector(&p);
+    let to_booster = |p: V3| b_rot.inverse_transform_vector(&(p - b_origin));
+    let [r0, r1] = s.occupant_return_ms;
+    let [a0, a1] = s.arm_return_ms;
+    let occ_off = v3(s.occupant_offset_mm);
+    let arm_off = v3(s.arm_offset_mm);
+    let surface = w.add_body(mover("booster-surface", b_origin, b_rot, occ_off, a0, a1));
+
+    let mut obstacles = Vec::new();
+    let mut obstacle_segment = Vec::new();
+    for id in ROUTING_SEGMENTS {
+        let pose = &settled.poses[id.index()];
+        let (off, t0, t1) = if matches!(id, SegmentId::UpperArmR | SegmentId::LowerArmR) {
+            (arm_off, a0, a1)
+        } else {
+            (occ_off, r0, r1)
+        };
+        let h = w.add_body(mover(
+            &format!("{id:?}").to_lowercase(),
+            v3(pose.position_mm),
+            quat(pose.orientation_wxyz),
+            off,
+            t0,
+            t1,
+        ));
+        for (k, shape) in model.segments[id.index()].shapes.iter().enumerate() {
+            obstacle_segment.push(Some(id));
+            obstacles.push(shape_obstacle(
+                format!("{id:?}-{k}").to_lowercase(),
+                h,
+                shape,
+                s.friction_occupant,
+            ));
+        }
+    }
+    // booster cushion top (moves with the arm, Table A4 step 8)
+    for f in seat_faces(booster, &bench.seat(), 1.0) {
+        if f.kind == FaceKind::BoosterCushionTop {
+            obstacle_segment.push(None);
+            obstacles.push(Obstacle {
+                name: f.name.clone(),
+                body: surface,
+                shape: ObstacleShape::Polygon {
+                    vertices_mm: f.vertices.clone(),
+                    depth_mm: 20.0,
+                },
+                friction: s.friction_booster,
+            });
+        }
+    }
+    // wide lap guide channels (fixed with the booster): each wall faces into the channel
+    let mut wide = Vec::new();
+    for part in &booster.guides.wide_parts {
+        let c = v3(part.centre_mm);
+        let first = obstacles.len();
+        for (qi, q) in part.quads.iter().enumerate() {
+            let mut v: Vec<V3> = q.iter().map(|&i| v3(part.nodes_mm[i as usize])).collect();
+            let n = (v[1] - v[0]).cross(&(v[2] - v[0]));
+            let mid = v.iter().sum::<V3>() / 4.0;
+            if n.dot(&(c - mid)) < 0.0 {
+                v.reverse();
+            }
+            obstacle_segment.push(None);
+            obstacles.push(Obstacle {
+                name: format!("{:?}-wall-{}", part.name, qi + 1).to_lowercase(),
+                body: booster_h,
+                shape: ObstacleShape::Polygon {
+                    vertices_mm: v,
+                    depth_mm: 5.0,
+                },
+                friction: s.friction_booster,
+            });
+        }
+        wide.push((part.name, first..obstacles.len(), part.nodes_mm.clone(), c));
+    }
+
+    // anchors (stock -> final over the routing time)
+    let lap_off = v3(s.lap_anchor_stock_offset_mm);
+    let lap_h = w.add_body(mover(
+        "lap-anchors",
+        V3::zeros(),
+        Q::identity(),
+        lap_off,
+        0.0,
+        s.routing_ms,
+    ));
+    let dring_final = v3(bench.shoulder_anchor_mm);
+    let dring_h = w.add_body(mover(
+        "d-ring",
+        V3::zeros(),
+        Q::identity(),
+        v3(s.d_ring_stock_offset_mm),
+        0.0,
+        s.routing_ms,
+    ));
+    let outboard = v3(anchors.outboard_mm);
+    let inboard = v3(anchors.inboard_mm);
+
+    // points, outboard lap anchor first
+    let mut points = vec![BeltPoint::new(
+        "lap-anchor",
+        PointKind::Anchor,
+        lap_h,
+        outboard,
+    )];
+    let mut held = vec![("bench", None)];
+    let ring = |name: GuideName| booster.guides.sliprings.iter().find(|r| r.name == name);
+    let guide_point = |r: &crate::booster::Slipring,
+                       base_default: V3|
+     -> (BeltPoint, (&'static str, Option<V3>)) {
+        let kind = PointKind::Slipring {
+            friction: s.friction_guides,
+        };
+        let name = format!("{:?}", r.name);
+        match &r.attachment {
+            Attachment::Strap {
+                length_mm,
+                node_ids,
+                ..
+            } => {
+                let base = centroid(booster, node_ids).unwrap_or(base_default);
+                (
+                    BeltPoint::new(name, kind, booster_h, base).on_strap(*length_mm),
+                    ("strap", Some(base)),
+                )
+            }
+            _ => (
+                BeltPoint::new(name, kind, booster_h, v3(r.point_mm)),
+                ("booster", None),
+            ),
+        }
+    };
+    let seatpan_z = v3(booster.profile.seatpan_frame.z_axis);
+    let mut via: Vec<Vec<V3>> = Vec::new();
+    if !wide.is_empty() {
+        // stock lap belt threaded along Y through the open lateral ends of WC2 (left) then
+        // WC1 (right), at each channel's centre
+        let mut v: Vec<(GuideName, V3, f64)> = wide
+            .iter()
+            .map(|w| {
+                let half = 0.5 * (v3(w.2[4]) - v3(w.2[0])).norm() + 10.0;
+                (w.0, to_world(w.3), half)
+            })
+            .collect();
+        v.sort_by_key(|(n, ..)| std::cmp::Reverse(*n));
+        let mut thread = Vec::new();
+        for (_, c, half) in v {
+            let out = V3::new(0.0, c.y.signum() * half, 0.0);
+            if c.y < 0.0 {
+                thread.extend([c + out, c]);
+            } else {
+                thread.extend([c, c + out]);
+            }
+        }
+        via.push(thread);
+    } else {
+        for name in [GuideName::SR5, GuideName::SR4] {
+            if let Some(r) = ring(name) {
+                let (p, h) = guide_point(r, v3(r.point_mm) - seatpan_z * attachment_strap(r));
+                points.push(p);
+                held.push(h);
+                via.push(Vec::new());
+            }
+        }
+    }
+    // the buckle on its stalk from the inboard anchor, at the bench's buckle point at rest
+    let buckle = v3(bench.buckle_mm);
+    points.push(
+        BeltPoint::new(
+            "SR3",
+            PointKind::Slipring {
+                friction: s.friction_buckle,
+            },
+            lap_h,
+            inboard,
+        )
+        .on_strap((buckle - inboard).norm()),
+    );
+    held.push(("strap", Some(inboard)));
+    via.push(Vec::new());
+    if let Some(r) = ring(GuideName::SR2) {
+        let (p, h) = guide_point(r, v3(r.point_mm));
+        points.push(p);
+        held.push(h);
+        via.push(Vec::new());
+    }
+    // SR1 at the settled shoulder
+    let clavicle = settled
+        .landmarks
+        .iter()
+        .find(|l| l.id == crate::occupant::LandmarkId::MidClavicleL)
+        .map(|l| v3(l.position_mm))
+        .unwrap_or_default();
+    if let Some(r) = ring(GuideName::SR1) {
+        let sb = &booster.profile.seatback_frame;
+        let (o, a) = (v3(sb.origin_mm), v3(sb.x_axis));
+        let nominal = v3(r.point_mm);
+        let h_now = (nominal - o).dot(&a);
+        let h_want = (to_booster(clavicle) - o).dot(&a) + s.sr1_above_shoulder_mm;
+        let target = nominal + a * (h_want - h_now);
+        let kind = PointKind::Slipring {
+            friction: s.friction_guides,
+        };
+        match &r.attachment {
+            Attachment::Strap { node_ids, .. } => {
+                let rear = booster.profile.cushion_bottom_rear_mm;
+                let base =
+                    centroid(booster, node_ids).unwrap_or(V3::new(rear[0], target.y, rear[1]));
+                points.push(
+                    BeltPoint::new("SR1", kind, booster_h, base).on_strap((target - base).norm()),
+                );
+                held.push(("strap", Some(base)));
+            }
+            _ => {
+                points.push(BeltPoint::new("SR1", kind, booster_h, target));
+                held.push(("booster", None));
+            }
+        }
+        via.push(Vec::new());
+    }
+    points.push(BeltPoint::new(
+        "d-ring",
+        PointKind::Slipring {
+            friction: s.friction_d_ring,
+        },
+        dring_h,
+        dring_final,
+    ));
+    held.push(("bench", None));
+    via.push(Vec::new());
+    points.push(BeltPoint::new(
+        "retractor",
+        PointKind::Retractor {
+            spool_force_kn: bench.retractor.force_kn,
+            lock_payout_mm: None,
+        },
+        ground,
+        v3(bench.retractor.location_mm),
+    ));
+    held.push(("bench", None));
+    let params = BeltParams {
+        law: WebbingLaw::Linear {
+            ea_kn: s.webbing_ea_kn,
+        },
+        mass_per_length_kg_per_mm: s.webbing_mass_kg_per_mm,
+        mass_scale: s.mass_scale,
+        element_length_mm: s.element_length_mm,
+        damping_ratio: s.element_damping_ratio,
+        mass_damping_per_ms: s.mass_damping_per_ms,
+        contact_stiffness_kn_per_mm: s.contact_stiffness_kn_per_mm,
+        contact_damping_ratio: s.contact_damping_ratio,
+        contact_radius_mm: 0.5 * s.webbing_thickness_mm,
+        strap_speed_mm_per_ms: s.strap_speed_mm_per_ms,
+    };
+    let belt = Belt::new("belt", params, points, &via, obstacles, &w.bodies)?;
+    if std::env::var("ROUTE_DEBUG").is_ok() {
+        for (k, sp) in belt.spans.iter().enumerate() {
+            eprintln!(
+                "span {} {} -> {}: {} nodes, {:.0} mm",
+                k,
+                belt.points[k].name,
+                belt.points[k + 1].name,
+                sp.nodes.len(),
+                sp.webbing_mm()
+            );
+        }
+        for (k, path) in (0..belt.spans.len()).map(|k| (k, belt.span_path(k))) {
+            for x in path {
+                for o in &belt.obstacles {
+                    if let Some(d) = belt.debug_distance(o, &x, &w.bodies)
+                        && d < 0.0
+                    {
+                        eprintln!(
+                            "span {k} node {:?} inside {} by {:.1}",
+                            arr3(&x),
+                            o.name,
+                            -d
+                        );
+                    }
+                }
+            }
+        }
+    }
+    w.add_belt(belt);
+
+    // run: routing motions, then hold to rest
+    let mut p = IntegrationParameters {
+        end_time_ms: s.routing_ms,
+        dt_safety: s.dt_safety,
+        gravity_mm_ms2: V3::new(0.0, 0.0, -9.81e-3),
+        history_interval_ms: s.routing_ms / 4.0,
+        // at rest: the webbing's physical kinetic energy (the scaled one over mass_scale)
+        rest_kinetic_energy_j: s.rest_kinetic_energy_mj * 1e-3 * s.mass_scale,
+        ..IntegrationParameters::default()
+    };
+    let mut frames = Vec::new();
+    let total = occ_off;
+    let first = w.run(&p, |w| {
+        let t = w.time_ms;
+        let f = ((t - r0) / (r1 - r0)).clamp(0.0, 1.0);
+        frames.push(RouteFrame {
+            time_ms: t,
+            occupant_offset_mm: arr3(&(total * (1.0 - f))),
+            belt_mm: w.belts[0].path().iter().map(arr3).collect(),
+        });
+    })?;
+    // every moving part exactly at its final place, then the hold
+    for b in w.bodies.iter_mut() {
+        if let BodyStatus::Prescribed { .. } = b.status {
+            b.status = BodyStatus::Fixed;
+            b.velocity = V3::zeros();
+        }
+    }
+    snap(&mut w, settled, b_origin, surface, lap_h, dring_h);
+    p.end_time_ms = s.routing_ms + s.hold_ms;
+    p.history_interval_ms = s.hold_ms.max(1.0);
+    let hold = w.run(&p, |_| {})?;
+    let residual_ke_mj = w.kinetic_energy_j() * 1e3 / s.mass_scale;
+
+    let belt = &mut w.belts[0];
+    let contacts: Vec<Vec<Option<(usize, f64)>>> =
+        belt.spans.iter().map(|sp| sp.contact.clone()).collect();
+    let tensions: Vec<Vec<f64>> = belt.spans.iter().map(|sp| sp.tension.clone()).collect();
+    let raw_paths: Vec<Vec<V3>> = (0..belt.spans.len()).map(|k| belt.span_path(k)).collect();
+    belt.smooth();
+    let belt = &w.belts[0];
+    let routed_points: Vec<RoutedPoint> = belt
+        .points
+        .iter()
+        .zip(&held)
+        .map(|(pt, (by, base))| RoutedPoint {
+            name: pt.name.clone(),
+            kind: match pt.kind {
+                PointKind::Anchor => "anchor",
+                PointKind::Slipring { .. } => "slipring",
+                PointKind::Retractor { .. } => "retractor",
+            }
+            .into(),
+            held_by: (*by).into(),
+            position_mm: arr3(&pt.position_mm),
+            base_mm: base.map(|b| arr3(&b)),
+            strap_mm: pt.strap_mm,
+            friction: pt.friction(),
+            wrap_deg: pt.wrap_rad.to_degrees(),
+        })
+        .collect();
+    let spans: Vec<RoutedSpan> = (0..belt.spans.len())
+        .map(|k| {
+            let t = &tensions[k];
+            RoutedSpan {
+                from: belt.points[k].name.clone(),
+                to: belt.points[k + 1].name.clone(),
+                path_mm: belt.span_path(k).iter().map(arr3).collect(),
+                webbing_mm: belt.spans[k].webbing_mm(),
+                tension_kn: t.iter().sum::<f64>() / t.len().max(1) as f64,
+                max_tension_kn: t.iter().copied().fold(0.0, f64::max),
+            }
+        })
+        .collect();
+    let mut sliprings: Vec<String> = belt
+        .points
+        .iter()
+        .filter(|p| p.name.starts_with("SR"))
+        .map(|p| p.name.clone())
+        .collect();
+    for (name, _, nodes, _) in &wide {
+        let inside = raw_paths
+            .iter()
+            .flatten()
+            .any(|x| in_channel(&to_booster(*x), nodes));
+        if inside {
+            sliprings.push(format!("{name:?}"));
+        }
+    }
+    sliprings.sort();
+    let retractor = belt.points.last().expect("retractor");
+    let (fit, mut flags) = measure(
+        model,
+        settled,
+        &routed_points,
+        &spans,
+        &raw_paths,
+        &contacts,
+        &obstacle_segment,
+        &wide.iter().flat_map(|w| w.1.clone()).collect::<Vec<_>>(),
+        s,
+    );
+    for (name, ..) in &wide {
+        if !sliprings.contains(&format!("{name:?}")) {
+            flags.push(BeltFlag::OutOfWideGuide);
+        }
+    }
+    if residual_ke_mj > s.rest_kinetic_energy_mj {
+        flags.push(BeltFlag::NotAtRest);
+    }
+    flags.sort();
+    flags.dedup();
+    Ok(Routed {
+        points: routed_points,
+        webbing_mm: belt.webbing_mm(),
+        retractor_payout_mm: retractor.payout_mm,
+        pretension_kn: retractor.force_kn.norm(),
+        spans,
+        sliprings,
+        fit,
+        flags,
+        residual_ke_mj,
+        dt_ms: hold.dt_ms.min(first.dt_ms),
+        steps: first.steps + hold.steps,
+        dt_limited_by: first.stable.limited_by,
+        frames,
+    })
+}
+
+/// Every moving body at its exact final pose (the prescribed travel is integrated in
+/// steps; the hold starts from the settled geometry itself).
+fn snap(
+    w: &mut World,
+    settled: &Settled,
+    b_origin: V3,
+    surface: BodyHandle,
+    lap: BodyHandle,
+    dring: BodyHandle,
+) {
+    let names: Vec<String> = ROUTING_SEGMENTS
+        .iter()
+        .map(|id| format!("{id:?}").to_lowercase())
+        .collect();
+    for (i, b) in w.bodies.iter_mut().enumerate() {
+        if let Some(k) = names.iter().position(|n| *n == b.name) {
+            let pose = &settled.poses[ROUTING_SEGMENTS[k].index()];
+            set_origin(b, v3(pose.position_mm));
+        } else if i == surface.index() {
+            set_origin(b, b_origin);
+        } else if i == lap.index() || i == dring.index() {
+            set_origin(b, V3::zeros());
+        }
+    }
+}
+
+fn set_origin(b: &mut RigidBody, origin: V3) {
+    let now = b.origin_mm();
+    b.com_mm += origin - now;
+}
+
+/// Length of a ring's strap (0 when rigid).
+fn attachment_strap(r: &crate::booster::Slipring) -> f64 {
+    match r.attachment {
+        Attachment::Strap { length_mm, .. } => length_mm,
+        _ => 0.0,
+    }
+}
+
+/// Centroid of booster mesh nodes by id (built frame), if any.
+fn centroid(b: &Booster, ids: &[u32]) -> Option<V3> {
+    if ids.is_empty() {
+        return None;
+    }
+    let first = b.mesh.nodes.first().map(|n| n.id).unwrap_or(0);
+    let mut sum = V3::zeros();
+    let mut n = 0.0;
+    for id in ids {
+        let k = id.checked_sub(first)? as usize;
+        let node = b
+            .mesh
+            .nodes
+            .get(k)
+            .filter(|nd| nd.id == *id)
+            .or_else(|| b.mesh.nodes.iter().find(|nd| nd.id == *id))?;
+        sum += v3(node.xyz_mm);
+        n += 1.0;
+    }
+    Some(sum / n)
+}
+
+/// True if a point (booster frame) lies in the box a wide guide's channel spans.
+fn in_channel(p: &V3, nodes: &[[f64; 3]]) -> bool {
+    if nodes.len() < 8 {
+        return false;
+    }
+    let n = |i: usize| v3(nodes[i]);
+    let corner = n(2);
+    let axes = [n(0) - n(1), n(1) - n(2), n(4) - n(0)];
+    let d = p - corner;
+    let along_first = (p - n(1)).dot(&axes[0]) / axes[0].norm_squared();
+    let b = d.dot(&axes[1]) / axes[1].norm_squared();
+    let c = (p - n(0)).dot(&axes[2]) / axes[2].norm_squared();
+    (0.0..=1.0).contains(&along_first) && (0.0..=1.0).contains(&b) && (0.0..=1.0).contains(&c)
+}

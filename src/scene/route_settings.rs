@@ -1,0 +1,200 @@
+//! Every number of the belt routing simulation (pipeline step 5) in one overridable table:
+//! what the paper (Table A4, Appendix F) or facts.md gives carries its source, the rest is
+//! marked `estimate` with its reasoning. The graph file's `route` node params deserialise
+//! into it (unknown names refused) and the whole effective table is in the node's key.
+//!
+//! Side convention: our belt crosses the occupant's left shoulder (D-ring outboard at -Y,
+//! buckle inboard at +Y, `booster::guides`). The paper's model is the mirror image (it moves
+//! PIPER's *left* arm, on the buckle side, and rigidises the *right* side of the face and
+//! neck, beside its shoulder belt); so Table A4's "left arm 100 mm left" is our buckle-side
+//! (right) arm 100 mm toward +Y here.
+
+use serde::{Deserialize, Serialize};
+
+/// Belt routing: webbing, contact, Table A4 motions, fit thresholds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RouteSettings {
+    /// Webbing stiffness EA (kN per unit strain). estimate: facts.md gives the common
+    /// modelling choice of 6-8 % elongation at 10 kN; 7 % gives 142.9 kN.
+    pub webbing_ea_kn: f64,
+    /// Webbing mass per length (kg/mm). estimate: production polyester webbing of ~47 mm is
+    /// about 60 g/m (facts.md: not found).
+    pub webbing_mass_kg_per_mm: f64,
+    /// Webbing width (mm). facts.md (FMVSS 209): >= 46 mm where it touches the occupant,
+    /// production ~47 mm.
+    pub webbing_width_mm: f64,
+    /// Webbing thickness (mm); nodes contact at half of it. estimate: 1.2 mm polyester.
+    pub webbing_thickness_mm: f64,
+    /// Target belt element length (mm). estimate: a tenth of the torso's width, fine enough
+    /// that a chord between nodes on the 60 mm shoulder radius cuts 0.2 mm deep.
+    pub element_length_mm: f64,
+    /// Node inertia multiplier of this quasi-static run (gravity acts on the true mass).
+    /// estimate: a numerical device (LS-DYNA routing decks mass-scale too); 100 gives a
+    /// 0.03 ms step with the settings here; the result is the equilibrium path.
+    pub mass_scale: f64,
+    /// Element damping, fraction of critical. estimate.
+    pub element_damping_ratio: f64,
+    /// Node mass damping (1/ms): quasi-static relaxation. estimate.
+    pub mass_damping_per_ms: f64,
+    /// Contact penalty per node on the rigidised occupant and booster (kN/mm). estimate:
+    /// 0.2 kN/mm holds a node under the 14 N spool pull wrapped on a 60 mm radius to
+    /// 0.01 mm.
+    pub contact_stiffness_kn_per_mm: f64,
+    /// Contact damping, fraction of critical. estimate.
+    pub contact_damping_ratio: f64,
+    /// Friction webbing on the occupant. estimate: facts.md, 0.2-0.4 in common models.
+    pub friction_occupant: f64,
+    /// Friction webbing on the booster surface and the wide guide. estimate: webbing on
+    /// plastic or fabric cover, the same range.
+    pub friction_booster: f64,
+    /// Slipring friction of the D-ring (shoulder anchor). estimate: LS-DYNA's FC default is
+    /// 0; a steel D-ring on polyester is commonly modelled 0.1-0.3.
+    pub friction_d_ring: f64,
+    /// Slipring friction of the buckle tongue (SR3). estimate, as the D-ring.
+    pub friction_buckle: f64,
+    /// Slipring friction of the booster's guides (SR1, SR2, SR4, SR5). estimate: plastic
+    /// horn or clip.
+    pub friction_guides: f64,
+    /// Fastest a guide or the buckle on its strap swings toward the webbing's pull (mm/ms).
+    /// estimate: a numerical rate, fast against the 100 ms routing, slow against a step.
+    pub strap_speed_mm_per_ms: f64,
+    /// Routing time (ms). Paper Table A4: the anchors move over 0-100 ms.
+    pub routing_ms: f64,
+    /// Occupant torso/thigh return interval (ms). Paper Table A4 step 7: 0-30 ms.
+    pub occupant_return_ms: [f64; 2],
+    /// Arm and booster-surface return interval (ms). Paper Table A4 step 8: 90-100 ms.
+    pub arm_return_ms: [f64; 2],
+    /// Occupant and booster-surface start offset (mm, global). Paper Table A4 step 4:
+    /// 220 mm aft (+X) and 300 mm down.
+    pub occupant_offset_mm: [f64; 3],
+    /// Buckle-side arm start offset (mm, global). Paper Table A4 step 3: 100 mm outward
+    /// and 100 mm up (mirrored, module doc: +Y is our buckle side).
+    pub arm_offset_mm: [f64; 3],
+    /// Start offset of the shoulder anchor (D-ring) from its final position (mm, global):
+    /// the "stock position" of Table A4 step 5. estimate: forward and up, so the stock
+    /// shoulder belt runs in front of and above the returning torso.
+    pub d_ring_stock_offset_mm: [f64; 3],
+    /// Start offset of the lap anchors from their final positions (mm, global). estimate:
+    /// forward and up, the stock lap belt above the thighs.
+    pub lap_anchor_stock_offset_mm: [f64; 3],
+    /// Relaxation after the routing motions (ms), before the path is taken. estimate: long
+    /// enough for the kinetic energy to fall under `rest_kinetic_energy_mj`.
+    pub hold_ms: f64,
+    /// At rest below this kinetic energy of the webbing at its physical mass (mJ).
+    /// estimate: 0.05 mJ is the whole belt (about 2 m, 0.12 kg) moving at 0.03 mm/ms.
+    pub rest_kinetic_energy_mj: f64,
+    /// Time step safety factor on the stable estimate.
+    pub dt_safety: f64,
+    /// SR1 of a full booster (the adjustable upper shoulder guide) sits this far above the
+    /// settled outboard mid-clavicle along the seatback (mm). estimate: high-back booster
+    /// manuals set the guide at or just above the shoulder.
+    pub sr1_above_shoulder_mm: f64,
+    /// A node deeper than this into the occupant or the wide guide is penetrating (mm).
+    pub penetration_tolerance_mm: f64,
+    /// Two consecutive free elements folding back by more than this are a twist or fold of
+    /// the webbing (deg). estimate.
+    pub fold_angle_deg: f64,
+    /// The shoulder belt is on the neck when its centreline at mid-clavicle height is
+    /// nearer the neck surface than this (mm). estimate: half the webbing width.
+    pub neck_clearance_mm: f64,
+}
+
+impl Default for RouteSettings {
+    fn default() -> Self {
+        Self {
+            webbing_ea_kn: 10.0 / 0.07,
+            webbing_mass_kg_per_mm: 6.0e-5,
+            webbing_width_mm: 47.0,
+            webbing_thickness_mm: 1.2,
+            element_length_mm: 12.0,
+            mass_scale: 100.0,
+            element_damping_ratio: 0.3,
+            mass_damping_per_ms: 0.05,
+            contact_stiffness_kn_per_mm: 0.2,
+            contact_damping_ratio: 0.5,
+            friction_occupant: 0.3,
+            friction_booster: 0.3,
+            friction_d_ring: 0.15,
+            friction_buckle: 0.1,
+            friction_guides: 0.1,
+            strap_speed_mm_per_ms: 2.0,
+            routing_ms: 100.0,
+            occupant_return_ms: [0.0, 30.0],
+            arm_return_ms: [90.0, 100.0],
+            occupant_offset_mm: [220.0, 0.0, -300.0],
+            arm_offset_mm: [0.0, 100.0, 100.0],
+            d_ring_stock_offset_mm: [-200.0, 0.0, 100.0],
+            lap_anchor_stock_offset_mm: [-100.0, 0.0, 100.0],
+            hold_ms: 60.0,
+            rest_kinetic_energy_mj: 0.05,
+            dt_safety: 0.8,
+            sr1_above_shoulder_mm: 20.0,
+            penetration_tolerance_mm: 2.0,
+            fold_angle_deg: 120.0,
+            neck_clearance_mm: 23.5,
+        }
+    }
+}
+
+impl RouteSettings {
+    /// Checks every number; returns the name of the first bad field.
+    pub fn validate(&self) -> Result<(), (String, f64, &'static str)> {
+        let positive = [
+            ("webbing_ea_kn", self.webbing_ea_kn),
+            ("webbing_mass_kg_per_mm", self.webbing_mass_kg_per_mm),
+            ("webbing_width_mm", self.webbing_width_mm),
+            ("webbing_thickness_mm", self.webbing_thickness_mm),
+            ("element_length_mm", self.element_length_mm),
+            ("mass_scale", self.mass_scale),
+            (
+                "contact_stiffness_kn_per_mm",
+                self.contact_stiffness_kn_per_mm,
+            ),
+            ("routing_ms", self.routing_ms),
+            ("strap_speed_mm_per_ms", self.strap_speed_mm_per_ms),
+            ("rest_kinetic_energy_mj", self.rest_kinetic_energy_mj),
+            ("dt_safety", self.dt_safety),
+            ("penetration_tolerance_mm", self.penetration_tolerance_mm),
+            ("fold_angle_deg", self.fold_angle_deg),
+        ];
+        for (n, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err((n.into(), v, "must be finite and > 0"));
+            }
+        }
+        let non_negative = [
+            ("element_damping_ratio", self.element_damping_ratio),
+            ("mass_damping_per_ms", self.mass_damping_per_ms),
+            ("contact_damping_ratio", self.contact_damping_ratio),
+            ("friction_occupant", self.friction_occupant),
+            ("friction_booster", self.friction_booster),
+            ("friction_d_ring", self.friction_d_ring),
+            ("friction_buckle", self.friction_buckle),
+            ("friction_guides", self.friction_guides),
+            ("hold_ms", self.hold_ms),
+            ("neck_clearance_mm", self.neck_clearance_mm),
+        ];
+        for (n, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err((n.into(), v, "must be finite and >= 0"));
+            }
+        }
+        if self.dt_safety > 1.0 {
+            return Err(("dt_safety".into(), self.dt_safety, "must be <= 1"));
+        }
+        for (n, [a, b]) in [
+            ("occupant_return_ms", self.occupant_return_ms),
+            ("arm_return_ms", self.arm_return_ms),
+        ] {
+            if !(a.is_finite() && b.is_finite() && 0.0 <= a && a < b && b <= self.routing_ms) {
+                return Err((
+                    n.into(),
+                    b,
+                    "must be an interval 0 <= start < end <= routing_ms",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
