@@ -29,7 +29,7 @@ pub use belt_fit::{BeltFit, BeltFlag};
 pub use occupant_bodies::{OCCUPANT_GROUP, OccupantBodies, add_occupant, settle_body_of};
 pub use pelvis_seating::{Seating, seat_pelvis, shape_face_gap};
 pub use route::{ROUTING_SEGMENTS, RouteError, RouteFrame, Routed, RoutedPoint, RoutedSpan, route};
-pub use route_settings::RouteSettings;
+pub use route_settings::{LapAnchorChoice, RouteSettings};
 pub use seat_faces::{FaceKind, SeatFace, booster_law, booster_nodes, seat_faces};
 pub use seat_geometry::seat_geometry;
 pub use settle::{

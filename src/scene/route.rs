@@ -28,7 +28,7 @@ use crate::geom::ShapeKind;
 use crate::geom::na::{Q, V3, arr3, quat, v3};
 use crate::occupant::{OccupantModel, SegmentId};
 use crate::sim::{
-    Belt, BeltParams, BeltPoint, BodyHandle, BodyStatus, Curve, IntegrationParameters, Obstacle,
+    Belt, BeltParams, BeltPoint, BodyHandle, IntegrationParameters, Obstacle,
     ObstacleShape, PointKind, RigidBody, SimError, WebbingLaw, World,
 };
 
@@ -92,6 +92,8 @@ pub struct RouteFrame {
 /// The routed belt of one settled design and lap-anchor variant.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Routed {
+    /// The lap-anchor variant (`forward` or `aft`).
+    pub lap_anchor: String,
     pub points: Vec<RoutedPoint>,
     pub spans: Vec<RoutedSpan>,
     /// Table A6 guides the belt passes (rings always; WC1/WC2 when the webbing lies in
@@ -126,32 +128,6 @@ pub enum RouteError {
     Solver(#[from] SimError),
 }
 
-/// A prescribed body that travels from `start` to `end` (world offsets of its reference
-/// frame) at constant speed over `[t0, t1]` ms, then rests; its reference frame is
-/// `origin + start` with `rotation`.
-fn mover(name: &str, origin: V3, rotation: Q, offset: V3, t0: f64, t1: f64) -> RigidBody {
-    let mut b = RigidBody::fixed(name, origin + offset, rotation);
-    let d = offset.norm();
-    if d > 0.0 {
-        let v = d / (t1 - t0);
-        let eps = 1e-6 * (t1 - t0);
-        let mut pts = Vec::new();
-        if t0 > 0.0 {
-            pts.push([0.0, 0.0]);
-            pts.push([t0, 0.0]);
-            pts.push([t0 + eps, v]);
-        } else {
-            pts.push([0.0, v]);
-        }
-        pts.push([t1, v]);
-        pts.push([t1 + eps, 0.0]);
-        b.status = BodyStatus::Prescribed {
-            axis: -offset / d,
-            velocity: Curve::new(pts).expect("ascending"),
-        };
-    }
-    b
-}
 
 /// The obstacle of a segment's contact shape, in the segment frame.
 fn shape_obstacle(
@@ -211,28 +187,17 @@ pub fn route(
     let booster_h = w.add_body(RigidBody::fixed("booster", b_origin, b_rot));
     let to_world = |p: V3| b_origin + b_rot.transform_vector(&p);
     let to_booster = |p: V3| b_rot.inverse_transform_vector(&(p - b_origin));
-    let [r0, r1] = s.occupant_return_ms;
-    let [a0, a1] = s.arm_return_ms;
     let occ_off = v3(s.occupant_offset_mm);
-    let arm_off = v3(s.arm_offset_mm);
-    let surface = w.add_body(mover("booster-surface", b_origin, b_rot, occ_off, a0, a1));
+    let surface = booster_h;
 
     let mut obstacles = Vec::new();
     let mut obstacle_segment = Vec::new();
     for id in ROUTING_SEGMENTS {
         let pose = &settled.poses[id.index()];
-        let (off, t0, t1) = if matches!(id, SegmentId::UpperArmR | SegmentId::LowerArmR) {
-            (arm_off, a0, a1)
-        } else {
-            (occ_off, r0, r1)
-        };
-        let h = w.add_body(mover(
-            &format!("{id:?}").to_lowercase(),
+        let h = w.add_body(RigidBody::fixed(
+            format!("{id:?}").to_lowercase(),
             v3(pose.position_mm),
             quat(pose.orientation_wxyz),
-            off,
-            t0,
-            t1,
         ));
         for (k, shape) in model.segments[id.index()].shapes.iter().enumerate() {
             obstacle_segment.push(Some(id));
@@ -244,16 +209,18 @@ pub fn route(
             ));
         }
     }
-    // booster cushion top (moves with the arm, Table A4 step 8)
+    // booster cushion top
     for f in seat_faces(booster, &bench.seat(), 1.0) {
         if f.kind == FaceKind::BoosterCushionTop {
             obstacle_segment.push(None);
             obstacles.push(Obstacle {
                 name: f.name.clone(),
                 body: surface,
+                // thin: the guides' rings sit at the cushion's edges at or under its top
+                // surface, and webbing leaving a ring must not be thrown out of the foam
                 shape: ObstacleShape::Polygon {
                     vertices_mm: f.vertices.clone(),
-                    depth_mm: 20.0,
+                    depth_mm: 3.0,
                 },
                 friction: s.friction_booster,
             });
@@ -285,25 +252,9 @@ pub fn route(
         wide.push((part.name, first..obstacles.len(), part.nodes_mm.clone(), c));
     }
 
-    // anchors (stock -> final over the routing time)
-    let lap_off = v3(s.lap_anchor_stock_offset_mm);
-    let lap_h = w.add_body(mover(
-        "lap-anchors",
-        V3::zeros(),
-        Q::identity(),
-        lap_off,
-        0.0,
-        s.routing_ms,
-    ));
+    // anchors on the bench
+    let (lap_h, dring_h) = (ground, ground);
     let dring_final = v3(bench.shoulder_anchor_mm);
-    let dring_h = w.add_body(mover(
-        "d-ring",
-        V3::zeros(),
-        Q::identity(),
-        v3(s.d_ring_stock_offset_mm),
-        0.0,
-        s.routing_ms,
-    ));
     let outboard = v3(anchors.outboard_mm);
     let inboard = v3(anchors.inboard_mm);
 
@@ -458,74 +409,46 @@ pub fn route(
         element_length_mm: s.element_length_mm,
         damping_ratio: s.element_damping_ratio,
         mass_damping_per_ms: s.mass_damping_per_ms,
+        mass_damping_along: s.mass_damping_along,
         contact_stiffness_kn_per_mm: s.contact_stiffness_kn_per_mm,
         contact_damping_ratio: s.contact_damping_ratio,
         contact_radius_mm: 0.5 * s.webbing_thickness_mm,
         strap_speed_mm_per_ms: s.strap_speed_mm_per_ms,
     };
-    let belt = Belt::new("belt", params, points, &via, obstacles, &w.bodies)?;
-    if std::env::var("ROUTE_DEBUG").is_ok() {
-        for (k, sp) in belt.spans.iter().enumerate() {
-            eprintln!(
-                "span {} {} -> {}: {} nodes, {:.0} mm",
-                k,
-                belt.points[k].name,
-                belt.points[k + 1].name,
-                sp.nodes.len(),
-                sp.webbing_mm()
-            );
-        }
-        for (k, path) in (0..belt.spans.len()).map(|k| (k, belt.span_path(k))) {
-            for x in path {
-                for o in &belt.obstacles {
-                    if let Some(d) = belt.debug_distance(o, &x, &w.bodies)
-                        && d < 0.0
-                    {
-                        eprintln!(
-                            "span {k} node {:?} inside {} by {:.1}",
-                            arr3(&x),
-                            o.name,
-                            -d
-                        );
-                    }
-                }
-            }
-        }
-    }
+    let mut belt = Belt::new("belt", params, points, &via, obstacles, &w.bodies)?;
+    // Table A4 steps 4-7: the occupant returning into the stock belt from its offset
+    // carries the webbing with it; its kinematic image is each node swept out of the
+    // surfaces along the return direction
+    let clearance = 0.5 * s.webbing_thickness_mm + 0.2;
+    let mut frames = vec![RouteFrame {
+        time_ms: 0.0,
+        occupant_offset_mm: arr3(&occ_off),
+        belt_mm: belt.path().iter().map(arr3).collect(),
+    }];
+    let dir = (-occ_off).try_normalize(1e-9).unwrap_or(V3::z());
+    belt.sweep_out(&w.bodies, dir, clearance, occ_off.norm() + 200.0);
+    belt.add_slack(s.stock_slack);
     w.add_belt(belt);
 
-    // run: routing motions, then hold to rest
-    let mut p = IntegrationParameters {
+    // tighten: the retractor takes the slack up through the guides, the webbing slides
+    // to its natural path; run until at rest or the time is up
+    let p = IntegrationParameters {
         end_time_ms: s.routing_ms,
         dt_safety: s.dt_safety,
         gravity_mm_ms2: V3::new(0.0, 0.0, -9.81e-3),
         history_interval_ms: s.routing_ms / 4.0,
         // at rest: the webbing's physical kinetic energy (the scaled one over mass_scale)
         rest_kinetic_energy_j: s.rest_kinetic_energy_mj * 1e-3 * s.mass_scale,
+        energy_growth_tolerance: s.energy_growth_tolerance,
         ..IntegrationParameters::default()
     };
-    let mut frames = Vec::new();
-    let total = occ_off;
-    let first = w.run(&p, |w| {
-        let t = w.time_ms;
-        let f = ((t - r0) / (r1 - r0)).clamp(0.0, 1.0);
+    let run = w.run(&p, |w| {
         frames.push(RouteFrame {
-            time_ms: t,
-            occupant_offset_mm: arr3(&(total * (1.0 - f))),
+            time_ms: w.time_ms,
+            occupant_offset_mm: [0.0; 3],
             belt_mm: w.belts[0].path().iter().map(arr3).collect(),
         });
     })?;
-    // every moving part exactly at its final place, then the hold
-    for b in w.bodies.iter_mut() {
-        if let BodyStatus::Prescribed { .. } = b.status {
-            b.status = BodyStatus::Fixed;
-            b.velocity = V3::zeros();
-        }
-    }
-    snap(&mut w, settled, b_origin, surface, lap_h, dring_h);
-    p.end_time_ms = s.routing_ms + s.hold_ms;
-    p.history_interval_ms = s.hold_ms.max(1.0);
-    let hold = w.run(&p, |_| {})?;
     let residual_ke_mj = w.kinetic_energy_j() * 1e3 / s.mass_scale;
 
     let belt = &mut w.belts[0];
@@ -607,6 +530,7 @@ pub fn route(
     flags.sort();
     flags.dedup();
     Ok(Routed {
+        lap_anchor: s.lap_anchor.name().into(),
         points: routed_points,
         webbing_mm: belt.webbing_mm(),
         retractor_payout_mm: retractor.payout_mm,
@@ -616,43 +540,14 @@ pub fn route(
         fit,
         flags,
         residual_ke_mj,
-        dt_ms: hold.dt_ms.min(first.dt_ms),
-        steps: first.steps + hold.steps,
-        dt_limited_by: first.stable.limited_by,
+        dt_ms: run.dt_ms,
+        steps: run.steps,
+        dt_limited_by: run.stable.limited_by,
         frames,
     })
 }
 
-/// Every moving body at its exact final pose (the prescribed travel is integrated in
-/// steps; the hold starts from the settled geometry itself).
-fn snap(
-    w: &mut World,
-    settled: &Settled,
-    b_origin: V3,
-    surface: BodyHandle,
-    lap: BodyHandle,
-    dring: BodyHandle,
-) {
-    let names: Vec<String> = ROUTING_SEGMENTS
-        .iter()
-        .map(|id| format!("{id:?}").to_lowercase())
-        .collect();
-    for (i, b) in w.bodies.iter_mut().enumerate() {
-        if let Some(k) = names.iter().position(|n| *n == b.name) {
-            let pose = &settled.poses[ROUTING_SEGMENTS[k].index()];
-            set_origin(b, v3(pose.position_mm));
-        } else if i == surface.index() {
-            set_origin(b, b_origin);
-        } else if i == lap.index() || i == dring.index() {
-            set_origin(b, V3::zeros());
-        }
-    }
-}
 
-fn set_origin(b: &mut RigidBody, origin: V3) {
-    let now = b.origin_mm();
-    b.com_mm += origin - now;
-}
 
 /// Length of a ring's strap (0 when rigid).
 fn attachment_strap(r: &crate::booster::Slipring) -> f64 {

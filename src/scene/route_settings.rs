@@ -11,10 +11,32 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Which of the bench's two lap-anchor pairs the belt uses (the study's lap-anchor
+/// variable; the IIHS rig's forward and aft positions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LapAnchorChoice {
+    #[default]
+    Forward,
+    Aft,
+}
+
+impl LapAnchorChoice {
+    /// `forward` or `aft`.
+    pub fn name(self) -> &'static str {
+        match self {
+            LapAnchorChoice::Forward => "forward",
+            LapAnchorChoice::Aft => "aft",
+        }
+    }
+}
+
 /// Belt routing: webbing, contact, Table A4 motions, fit thresholds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RouteSettings {
+    /// Lap-anchor variant (a node per variant shares the settled state).
+    pub lap_anchor: LapAnchorChoice,
     /// Webbing stiffness EA (kN per unit strain). estimate: facts.md gives the common
     /// modelling choice of 6-8 % elongation at 10 kN; 7 % gives 142.9 kN.
     pub webbing_ea_kn: f64,
@@ -30,13 +52,17 @@ pub struct RouteSettings {
     /// that a chord between nodes on the 60 mm shoulder radius cuts 0.2 mm deep.
     pub element_length_mm: f64,
     /// Node inertia multiplier of this quasi-static run (gravity acts on the true mass).
-    /// estimate: a numerical device (LS-DYNA routing decks mass-scale too); 100 gives a
-    /// 0.03 ms step with the settings here; the result is the equilibrium path.
+    /// estimate: a numerical device (LS-DYNA routing decks mass-scale too); 10 gives a
+    /// 0.006 ms step here; the result is the equilibrium path.
     pub mass_scale: f64,
     /// Element damping, fraction of critical. estimate.
     pub element_damping_ratio: f64,
-    /// Node mass damping (1/ms): quasi-static relaxation. estimate.
+    /// Node mass damping across the belt (1/ms): quasi-static relaxation. estimate.
     pub mass_damping_per_ms: f64,
+    /// Fraction of that damping along the belt. estimate: enough to damp the webbing's
+    /// longitudinal oscillation behind the rings, little enough not to hold the retractor's
+    /// 14 N back.
+    pub mass_damping_along: f64,
     /// Contact penalty per node on the rigidised occupant and booster (kN/mm). estimate:
     /// 0.2 kN/mm holds a node under the 14 N spool pull wrapped on a 60 mm radius to
     /// 0.01 mm.
@@ -59,31 +85,26 @@ pub struct RouteSettings {
     /// Fastest a guide or the buckle on its strap swings toward the webbing's pull (mm/ms).
     /// estimate: a numerical rate, fast against the 100 ms routing, slow against a step.
     pub strap_speed_mm_per_ms: f64,
-    /// Routing time (ms). Paper Table A4: the anchors move over 0-100 ms.
+    /// Tightening time (ms): the retractor takes the stock belt's slack up after the sweep.
+    /// The paper's routing runs 100 ms (Table A4); estimate: 60 ms brings the webbing here
+    /// to rest (kinetic energy under `rest_kinetic_energy_mj`) for the pilot designs.
     pub routing_ms: f64,
-    /// Occupant torso/thigh return interval (ms). Paper Table A4 step 7: 0-30 ms.
-    pub occupant_return_ms: [f64; 2],
-    /// Arm and booster-surface return interval (ms). Paper Table A4 step 8: 90-100 ms.
-    pub arm_return_ms: [f64; 2],
-    /// Occupant and booster-surface start offset (mm, global). Paper Table A4 step 4:
-    /// 220 mm aft (+X) and 300 mm down.
+    /// Occupant start offset (mm, global). Paper Table A4 step 4: 220 mm aft (+X) and
+    /// 300 mm down; the webbing is swept out of the surfaces along its reverse, the
+    /// direction the occupant returns in (steps 6-7).
     pub occupant_offset_mm: [f64; 3],
-    /// Buckle-side arm start offset (mm, global). Paper Table A4 step 3: 100 mm outward
-    /// and 100 mm up (mirrored, module doc: +Y is our buckle side).
-    pub arm_offset_mm: [f64; 3],
-    /// Start offset of the shoulder anchor (D-ring) from its final position (mm, global):
-    /// the "stock position" of Table A4 step 5. estimate: forward and up, so the stock
-    /// shoulder belt runs in front of and above the returning torso.
-    pub d_ring_stock_offset_mm: [f64; 3],
-    /// Start offset of the lap anchors from their final positions (mm, global). estimate:
-    /// forward and up, the stock lap belt above the thighs.
-    pub lap_anchor_stock_offset_mm: [f64; 3],
-    /// Relaxation after the routing motions (ms), before the path is taken. estimate: long
-    /// enough for the kinetic energy to fall under `rest_kinetic_energy_mj`.
-    pub hold_ms: f64,
+    /// Extra webbing after the sweep, as a fraction of its path. estimate: a belt put on
+    /// loosely; the retractor takes the slack up.
+    pub stock_slack: f64,
     /// At rest below this kinetic energy of the webbing at its physical mass (mJ).
     /// estimate: 0.05 mJ is the whole belt (about 2 m, 0.12 kg) moving at 0.03 mm/ms.
     pub rest_kinetic_energy_mj: f64,
+    /// Allowed kinetic energy above the passive bound, as a fraction (the solver's energy
+    /// check). estimate: the check is there to catch a blow-up; the exact flow through the
+    /// rings and the retractor, applied once per step, lets a tightening belt overshoot
+    /// the bound by up to ~8 % over 50 ms on the pilot designs (measured), so 0.25 here,
+    /// against the settling run's 0.05.
+    pub energy_growth_tolerance: f64,
     /// Time step safety factor on the stable estimate.
     pub dt_safety: f64,
     /// SR1 of a full booster (the adjustable upper shoulder guide) sits this far above the
@@ -103,14 +124,16 @@ pub struct RouteSettings {
 impl Default for RouteSettings {
     fn default() -> Self {
         Self {
+            lap_anchor: LapAnchorChoice::Forward,
             webbing_ea_kn: 10.0 / 0.07,
             webbing_mass_kg_per_mm: 6.0e-5,
             webbing_width_mm: 47.0,
             webbing_thickness_mm: 1.2,
             element_length_mm: 12.0,
-            mass_scale: 100.0,
+            mass_scale: 10.0,
             element_damping_ratio: 0.3,
             mass_damping_per_ms: 0.05,
+            mass_damping_along: 0.2,
             contact_stiffness_kn_per_mm: 0.2,
             contact_damping_ratio: 0.5,
             friction_occupant: 0.3,
@@ -119,15 +142,11 @@ impl Default for RouteSettings {
             friction_buckle: 0.1,
             friction_guides: 0.1,
             strap_speed_mm_per_ms: 2.0,
-            routing_ms: 100.0,
-            occupant_return_ms: [0.0, 30.0],
-            arm_return_ms: [90.0, 100.0],
+            routing_ms: 60.0,
             occupant_offset_mm: [220.0, 0.0, -300.0],
-            arm_offset_mm: [0.0, 100.0, 100.0],
-            d_ring_stock_offset_mm: [-200.0, 0.0, 100.0],
-            lap_anchor_stock_offset_mm: [-100.0, 0.0, 100.0],
-            hold_ms: 60.0,
+            stock_slack: 0.02,
             rest_kinetic_energy_mj: 0.05,
+            energy_growth_tolerance: 0.25,
             dt_safety: 0.8,
             sr1_above_shoulder_mm: 20.0,
             penetration_tolerance_mm: 2.0,
@@ -155,6 +174,7 @@ impl RouteSettings {
             ("strap_speed_mm_per_ms", self.strap_speed_mm_per_ms),
             ("rest_kinetic_energy_mj", self.rest_kinetic_energy_mj),
             ("dt_safety", self.dt_safety),
+            ("energy_growth_tolerance", self.energy_growth_tolerance),
             ("penetration_tolerance_mm", self.penetration_tolerance_mm),
             ("fold_angle_deg", self.fold_angle_deg),
         ];
@@ -166,13 +186,14 @@ impl RouteSettings {
         let non_negative = [
             ("element_damping_ratio", self.element_damping_ratio),
             ("mass_damping_per_ms", self.mass_damping_per_ms),
+            ("mass_damping_along", self.mass_damping_along),
             ("contact_damping_ratio", self.contact_damping_ratio),
             ("friction_occupant", self.friction_occupant),
             ("friction_booster", self.friction_booster),
             ("friction_d_ring", self.friction_d_ring),
             ("friction_buckle", self.friction_buckle),
             ("friction_guides", self.friction_guides),
-            ("hold_ms", self.hold_ms),
+            ("stock_slack", self.stock_slack),
             ("neck_clearance_mm", self.neck_clearance_mm),
         ];
         for (n, v) in non_negative {
@@ -182,18 +203,6 @@ impl RouteSettings {
         }
         if self.dt_safety > 1.0 {
             return Err(("dt_safety".into(), self.dt_safety, "must be <= 1"));
-        }
-        for (n, [a, b]) in [
-            ("occupant_return_ms", self.occupant_return_ms),
-            ("arm_return_ms", self.arm_return_ms),
-        ] {
-            if !(a.is_finite() && b.is_finite() && 0.0 <= a && a < b && b <= self.routing_ms) {
-                return Err((
-                    n.into(),
-                    b,
-                    "must be an interval 0 <= start < end <= routing_ms",
-                ));
-            }
         }
         Ok(())
     }

@@ -149,7 +149,13 @@ impl World {
                     .push(ContactPair::new(ci, fi, c.shape.point_count()));
             }
         }
-        self.initial_kinetic_j = self.kinetic_energy_j();
+        // the passive bound starts from the kinetic energy and what belts store in contact
+        self.initial_kinetic_j = self.kinetic_energy_j()
+            + self
+                .belts
+                .iter()
+                .map(|b| b.stored_contact_energy_j(&self.bodies))
+                .sum::<f64>();
         self.last_force_kn = vec![V3::zeros(); self.bodies.len()];
         self.prepared = true;
     }

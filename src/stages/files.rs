@@ -156,3 +156,53 @@ pub fn write_settled(
         write(dir, format!("{s}.k"), &deck)?,
     ])
 }
+
+/// The routing step's files for `dag export`: the belt over occupant and booster (SVG, side
+/// and front view), the routing sweep (SVG, Fig. 13), the belt path (CSV), VTK, and the
+/// belt's LS-DYNA cards as a standalone deck.
+#[allow(clippy::too_many_arguments)]
+pub fn write_routed(
+    node: &str,
+    routed: &crate::scene::Routed,
+    model: &OccupantModel,
+    settled: &crate::scene::Settled,
+    booster: &Booster,
+    bench: &crate::booster::Bench,
+    settings: &crate::scene::RouteSettings,
+    dir: &Path,
+) -> Result<Vec<PathBuf>, StageError> {
+    use crate::export::belt_deck::{belt_deck, belt_vtk};
+    use crate::export::route::{route_frames_svg, route_svg};
+    let s = stem(node);
+    let svg = route_svg(model, settled, booster, routed, node);
+    let frames = route_frames_svg(model, settled, routed, &format!("{node}: routing"));
+    let vtk = belt_vtk(routed).map_err(|e| StageError::msg(e.to_string()))?;
+    let deck = belt_deck(
+        routed,
+        settings,
+        &bench.retractor,
+        &format!("dag {node}: routed belt"),
+    )
+    .map_err(|e| StageError::msg(e.to_string()))?;
+    let mut csv = crate::export::csv::CsvWriter::new(&["span", "from", "to", "x_mm", "y_mm", "z_mm"]);
+    for (k, sp) in routed.spans.iter().enumerate() {
+        for p in &sp.path_mm {
+            csv.row(&[
+                k.to_string(),
+                sp.from.clone(),
+                sp.to.clone(),
+                format!("{:.3}", p[0]),
+                format!("{:.3}", p[1]),
+                format!("{:.3}", p[2]),
+            ])
+            .map_err(|e| StageError::msg(e.to_string()))?;
+        }
+    }
+    Ok(vec![
+        write(dir, format!("{s}.svg"), &svg)?,
+        write(dir, format!("{s}.frames.svg"), &frames)?,
+        write(dir, format!("{s}.vtk"), &vtk)?,
+        write(dir, format!("{s}.path.csv"), &csv.finish())?,
+        write(dir, format!("{s}.k"), &deck)?,
+    ])
+}

@@ -12,6 +12,7 @@ pub mod design;
 mod files;
 pub mod occupant;
 pub mod position;
+pub mod route;
 pub mod sample;
 pub mod seed;
 pub mod settle;
@@ -35,6 +36,7 @@ pub fn registry() -> Registry {
     r.register(Arc::new(Typed(seed::SeedStage)));
     r.register(Arc::new(Typed(position::PositionStage)));
     r.register(Arc::new(Typed(settle::SettleStage)));
+    r.register(Arc::new(Typed(route::RouteStage)));
     r.register(Arc::new(Typed(table::TableStage)));
     r
 }

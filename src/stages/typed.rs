@@ -239,6 +239,24 @@ impl<T: Artifact> InputSlot for Option<T> {
     }
 }
 
+/// A list input the graph may leave unbound (then empty).
+pub struct OptionalList<T>(pub Vec<T>);
+
+impl<T: Artifact> InputSlot for OptionalList<T> {
+    fn spec(name: &str) -> InputSpec {
+        InputSpec {
+            optional: true,
+            ..InputSpec::many(name, T::TYPE)
+        }
+    }
+    fn take(inputs: &Inputs, name: &str) -> Result<Self, Refusal> {
+        if !inputs.has(name) {
+            return Ok(OptionalList(Vec::new()));
+        }
+        Ok(OptionalList(Vec::<T>::take(inputs, name)?))
+    }
+}
+
 /// A [`Verdict<T>`] input the stage only runs on when it is `Ok`: a rejection is passed on.
 pub struct Accepted<T>(pub T);
 

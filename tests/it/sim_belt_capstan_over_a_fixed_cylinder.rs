@@ -60,6 +60,7 @@ fn drag(mu: f64) -> f64 {
         element_length_mm: 5.0,
         damping_ratio: 0.3,
         mass_damping_per_ms: 0.0,
+        mass_damping_along: 1.0,
         contact_stiffness_kn_per_mm: 2.0,
         contact_damping_ratio: 0.5,
         contact_radius_mm: 0.5,

@@ -19,6 +19,7 @@ fn params() -> BeltParams {
         element_length_mm: 10.0,
         damping_ratio: 0.2,
         mass_damping_per_ms: 0.0,
+        mass_damping_along: 1.0,
         contact_stiffness_kn_per_mm: 1.0,
         contact_damping_ratio: 0.2,
         contact_radius_mm: 0.5,

@@ -44,8 +44,11 @@ pub struct BeltParams {
     pub element_length_mm: f64,
     /// Element damping, fraction of critical.
     pub damping_ratio: f64,
-    /// Mass damping of the nodes (1/ms).
+    /// Mass damping of the nodes' motion across the belt (1/ms).
     pub mass_damping_per_ms: f64,
+    /// Fraction of it on the motion along the belt (webbing sliding along its own path, as
+    /// when reeled in or passing a ring, is mostly left to friction).
+    pub mass_damping_along: f64,
     /// Contact penalty per node (kN/mm).
     pub contact_stiffness_kn_per_mm: f64,
     /// Contact damping, fraction of critical of the node mass on the penalty.
@@ -159,9 +162,119 @@ impl Belt {
         Ok(b)
     }
 
-    /// Signed distance (mm) of `x` to obstacle `o` at the bodies' current poses, if near.
-    pub fn debug_distance(&self, o: &Obstacle, x: &V3, bodies: &BodySet) -> Option<f64> {
-        o.place(bodies).distance(x, 1.0).map(|(d, _)| d)
+    /// Give every span `fraction` more webbing than its path needs (a slack stock belt).
+    pub fn add_slack(&mut self, fraction: f64) {
+        for s in &mut self.spans {
+            for l in &mut s.l0 {
+                *l *= 1.0 + fraction;
+            }
+        }
+    }
+
+    /// Move every node that starts within `clearance` (mm) of an obstacle out along the
+    /// obstacle's normal to that distance, so a run does not start with stored contact
+    /// energy; returns how many nodes moved.
+    pub fn clear_obstacles(&mut self, bodies: &BodySet, clearance: f64) -> usize {
+        let placed: Vec<PlacedObstacle> = self.obstacles.iter().map(|o| o.place(bodies)).collect();
+        let mut moved = 0;
+        for s in &mut self.spans {
+            for x in &mut s.nodes {
+                for _ in 0..4 {
+                    let mut pushed = false;
+                    for po in &placed {
+                        if let Some((d, n)) = po.distance(x, clearance)
+                            && d < clearance
+                        {
+                            *x += n * (clearance - d + 1e-6);
+                            pushed = true;
+                        }
+                    }
+                    if !pushed {
+                        break;
+                    }
+                    moved += 1;
+                }
+            }
+        }
+        moved
+    }
+
+    /// Sweep every node out of the obstacles along `dir` (unit): a node within `clearance`
+    /// of any obstacle moves along `dir` until it is clear of all of them (bisected to
+    /// 0.05 mm), as if the obstacles had swept in from `-dir` and carried it; then every
+    /// span is remeshed stress-free along its new path. The kinematic image of moving an
+    /// occupant into a belt; returns how many nodes moved.
+    pub fn sweep_out(&mut self, bodies: &BodySet, dir: V3, clearance: f64, max_mm: f64) -> usize {
+        let placed: Vec<PlacedObstacle> = self.obstacles.iter().map(|o| o.place(bodies)).collect();
+        let blocked = |x: &V3| {
+            placed
+                .iter()
+                .any(|po| po.distance(x, clearance).is_some_and(|(d, _)| d < clearance))
+        };
+        let mut moved = 0;
+        for s in &mut self.spans {
+            for x in &mut s.nodes {
+                if let Some(h) = sweep_distance(&blocked, x, dir, max_mm) {
+                    *x += dir * h;
+                    moved += 1;
+                }
+            }
+        }
+        let le = self.params.element_length_mm;
+        for k in 0..self.spans.len() {
+            let poly = self.span_path(k);
+            self.spans[k] = mesh_polyline(&poly, le);
+            self.forces[k] = vec![V3::zeros(); self.spans[k].nodes.len()];
+        }
+        // the remeshed chords may cut into curved surfaces: sweep those nodes out too,
+        // then the webbing is stress-free on its new path
+        for s in &mut self.spans {
+            for x in &mut s.nodes {
+                if let Some(h) = sweep_distance(&blocked, x, dir, max_mm) {
+                    *x += dir * h;
+                }
+            }
+        }
+        // even spacing again (the second sweep may bunch nodes), the small chord
+        // penetrations that leaves pushed out along the normals, stress-free
+        for k in 0..self.spans.len() {
+            let poly = self.span_path(k);
+            self.spans[k] = mesh_polyline(&poly, le);
+        }
+        self.clear_obstacles(bodies, clearance);
+        self.stress_free();
+        moved
+    }
+
+    /// Every element's unstretched length set to its current length.
+    pub fn stress_free(&mut self) {
+        for k in 0..self.spans.len() {
+            let path = self.span_path(k);
+            let s = &mut self.spans[k];
+            for (e, w) in path.windows(2).enumerate() {
+                s.l0[e] = (w[1] - w[0]).norm().max(1e-6);
+            }
+        }
+    }
+
+    /// Energy (J) stored in the contact penalties at the bodies' current poses: a belt
+    /// that starts pressed against an obstacle brings it into the world's energy bound.
+    pub fn stored_contact_energy_j(&self, bodies: &BodySet) -> f64 {
+        let placed: Vec<PlacedObstacle> = self.obstacles.iter().map(|o| o.place(bodies)).collect();
+        let (k, r) = (self.params.contact_stiffness_kn_per_mm, self.params.contact_radius_mm);
+        let mut e = 0.0;
+        for s in &self.spans {
+            for x in &s.nodes {
+                for po in &placed {
+                    if let Some((d, _)) = po.distance(x, r)
+                        && d < r
+                    {
+                        e += 0.5 * k * (r - d) * (r - d);
+                    }
+                }
+            }
+        }
+        e
     }
 
     /// Unstretched webbing between the first and the last point (mm).
@@ -221,7 +334,15 @@ impl Belt {
     /// length, on the contact penalty.
     pub fn stable_oscillator(&self) -> (f64, f64, f64) {
         let p = &self.params;
-        let lmin = 0.5 * p.element_length_mm;
+        // the shortest element next to a free node: remeshing keeps end elements above half
+        // the target, interior ones keep the length they were meshed with
+        let lmin = self
+            .spans
+            .iter()
+            .filter(|s| !s.nodes.is_empty())
+            .flat_map(|s| s.l0.iter().copied())
+            .fold(0.5 * p.element_length_mm, f64::min)
+            .max(1e-3 * p.element_length_mm);
         let k = 4.0 * p.law.max_ea_kn() / lmin + p.contact_stiffness_kn_per_mm;
         let m = p.mass_per_length_kg_per_mm * p.mass_scale * lmin;
         let c = 4.0 * self.element_damping()
@@ -317,8 +438,8 @@ impl Belt {
                     let ia = a.l0.len() - 1;
                     let d =
                         flow::slipring(&self.params.law, la, a.l0[ia], lb, b.l0[0], ratio, l_min);
-                    a.l0[ia] += d;
-                    b.l0[0] -= d;
+                    grow_end(a, true, d);
+                    grow_end(b, false, -d);
                 }
                 PointKind::Retractor {
                     spool_force_kn,
@@ -336,7 +457,7 @@ impl Belt {
                         d = (lock - p.payout_mm).max(0.0);
                         p.locked = true;
                     }
-                    s.l0[i] += d;
+                    grow_end(s, true, d);
                     p.payout_mm += d;
                     self.retractor_work_j -= spool_force_kn * d;
                 }
@@ -372,13 +493,22 @@ impl Belt {
             let mut f = std::mem::take(&mut self.forces[k]);
             f.clear();
             let s = &self.spans[k];
+            let (pa, pb) = (&self.points[k], &self.points[k + 1]);
             for i in 0..s.nodes.len() {
+                // mass damping of the motion across the belt only: webbing sliding along
+                // its own path (reeled in, passing a ring) is not damped
+                let before = if i == 0 { pa.position_mm } else { s.nodes[i - 1] };
+                let after = s.nodes.get(i + 1).copied().unwrap_or(pb.position_mm);
+                let v = s.velocities[i];
+                let across = match (after - before).try_normalize(1e-9) {
+                    Some(t) => v - t * (t.dot(&v) * (1.0 - self.params.mass_damping_along)),
+                    None => v,
+                };
                 f.push(
                     gravity * self.mass(s, i)
-                        - s.velocities[i] * (self.params.mass_damping_per_ms * self.inertia(s, i)),
+                        - across * (self.params.mass_damping_per_ms * self.inertia(s, i)),
                 );
             }
-            let (pa, pb) = (&self.points[k], &self.points[k + 1]);
             let pos = |j: usize| -> V3 {
                 if j == 0 {
                     pa.position_mm
@@ -546,6 +676,50 @@ impl Belt {
     }
 }
 
+/// How far (mm) `x` must move along `dir` to be clear (`None`: it is clear already),
+/// stepping 2 mm up to `max_mm`, then bisected to 0.05 mm.
+fn sweep_distance(blocked: &impl Fn(&V3) -> bool, x: &V3, dir: V3, max_mm: f64) -> Option<f64> {
+    if !blocked(x) {
+        return None;
+    }
+    let step = 2.0;
+    let mut hi = step;
+    while blocked(&(x + dir * hi)) && hi < max_mm {
+        hi += step;
+    }
+    let mut lo = hi - step;
+    while hi - lo > 0.05 {
+        let m = 0.5 * (lo + hi);
+        if blocked(&(x + dir * m)) {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    Some(hi)
+}
+
+/// Add `d` mm of webbing to the span's last (`at_end`) or first element. The node next to
+/// it gains or loses half of it as mass; new mass arrives at rest relative to the point it
+/// came through, so the node keeps its momentum (an inelastic gain: webbing entering a span
+/// brings no kinetic energy nothing paid for); lost mass leaves with its velocity.
+fn grow_end(s: &mut Span, at_end: bool, d: f64) {
+    let n = s.l0.len();
+    let (e, node, other) = if at_end {
+        (n - 1, s.nodes.len().checked_sub(1), n.checked_sub(2))
+    } else {
+        (0, (!s.nodes.is_empty()).then_some(0), (n > 1).then_some(1))
+    };
+    if let (Some(i), Some(o)) = (node, other) {
+        let before = s.l0[e] + s.l0[o];
+        let after = before + d;
+        if d > 0.0 && after > 0.0 {
+            s.velocities[i] *= before / after;
+        }
+    }
+    s.l0[e] += d;
+}
+
 /// A span along a polyline: equal elements of about `le` (at least one), stress-free, at rest.
 fn mesh_polyline(poly: &[V3], le: f64) -> Span {
     let seg: Vec<f64> = poly.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
@@ -590,14 +764,12 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint) {
     loop {
         let i = s.l0.len() - 1;
         if s.l0[i] > 1.5 * le {
-            // only flow grows an end element: the new node takes the material's velocity,
-            // its neighbour's
-            let (prev, vprev) = match s.nodes.last() {
-                Some(x) => (*x, *s.velocities.last().unwrap_or(&V3::zeros())),
-                None => (a.position_mm, a.velocity),
-            };
+            // only flow grows an end element: the new node is webbing just out of the
+            // point, moving with it (a node created at its neighbour's speed would bring
+            // kinetic energy nothing paid for)
+            let prev = s.nodes.last().copied().unwrap_or(a.position_mm);
             s.nodes.push((prev + b.position_mm) / 2.0);
-            s.velocities.push(vprev);
+            s.velocities.push(b.velocity);
             s.contact.push(None);
             let half = s.l0[i] / 2.0;
             s.l0[i] = half;
@@ -608,7 +780,7 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint) {
             s.velocities.pop();
             s.contact.pop();
             let l = s.l0.pop().unwrap_or(0.0);
-            s.l0[i - 1] += l;
+            grow_end(s, true, l);
             s.tension.pop();
         } else {
             break;
@@ -617,12 +789,9 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint) {
     // end at a
     loop {
         if s.l0[0] > 1.5 * le {
-            let (next, vnext) = match s.nodes.first() {
-                Some(x) => (*x, s.velocities[0]),
-                None => (b.position_mm, b.velocity),
-            };
+            let next = s.nodes.first().copied().unwrap_or(b.position_mm);
             s.nodes.insert(0, (a.position_mm + next) / 2.0);
-            s.velocities.insert(0, vnext);
+            s.velocities.insert(0, a.velocity);
             s.contact.insert(0, None);
             let half = s.l0[0] / 2.0;
             s.l0[0] = half;
@@ -633,7 +802,7 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint) {
             s.velocities.remove(0);
             s.contact.remove(0);
             let l = s.l0.remove(0);
-            s.l0[0] += l;
+            grow_end(s, false, l);
             s.tension.remove(0);
         } else {
             break;
