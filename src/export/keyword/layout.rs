@@ -198,6 +198,6 @@ mod tests {
         assert_eq!(pre[0].fields[1].name, "heading");
         assert!(resolve("MAT_NOPE").is_none());
         assert!(resolve("CONTROL_TERMINATION_TITLE").is_none());
-        assert_eq!(table().len(), 63);
+        assert_eq!(table().len(), 65);
     }
 }
