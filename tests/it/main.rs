@@ -1,6 +1,7 @@
 //! All integration tests in one binary (CI links the crate once); one module per behaviour,
 //! named for what it proves.
 mod artifact_encodings_are_pinned_to_their_stage_versions;
+mod belt_fixture;
 mod booster_checks_reject_with_named_check;
 mod booster_deck_accepted_by_dynars;
 mod booster_exports_vtk_svg;
@@ -53,6 +54,12 @@ mod engine_status_predicts_the_run_when_an_unread_blob_is_corrupt;
 mod engine_store_errors_name_the_file_and_a_read_only_store_still_serves;
 mod engine_store_refuses_a_directory_that_is_not_a_store;
 mod engine_worker_writes_blobs_never_the_action_log;
+mod export_belt_deck_accepted_by_dynars;
+mod export_belt_deck_refuses_a_broken_chain;
+mod export_belt_deck_sliprings_and_retractor_reference_adjacent_elements;
+mod export_belt_deck_ties_booster_points_to_the_given_rigid_part;
+mod export_belt_elements_carry_each_spans_webbing;
+mod export_belt_vtk_counts_are_consistent;
 mod export_deck_round_trips_through_dynars;
 mod export_include_transform_reads_back;
 mod export_keyword_fields_fit_their_columns;
