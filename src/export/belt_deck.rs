@@ -253,6 +253,28 @@ fn spc_row(nid: u32) -> Vec<(&'static str, Value)> {
 ///
 /// `s` gives the webbing (EA, mass per length, width and thickness for contact, the target
 /// element length for LMIN); `retractor` the spool force and the lock payout.
+///
+/// Fields set (blank fields take LS-DYNA's defaults):
+/// - `*DEFINE_CURVE` (webbing): load (kN) against engineering strain, `(0, 0)` and
+///   `(CURVE_MAX_STRAIN, EA * CURVE_MAX_STRAIN)` of the linear law `s.webbing_ea_kn`;
+/// - `*MAT_SEATBELT`: MPUL = `s.webbing_mass_kg_per_mm`, LLCID = ULCID = that curve (elastic
+///   unloading, as the embedded law), LMIN = [`LMIN_FRACTION`] x `s.element_length_mm`;
+/// - `*SECTION_SEATBELT`: AREA = width x thickness, THICK = thickness (used by contact only);
+/// - `*ELEMENT_SEATBELT`: SBRID 0 on every element (the retractor names its element itself),
+///   SLEN = the element's slack (module doc, "Initial state");
+/// - `*ELEMENT_SEATBELT_SLIPRING`: SBID1 = the element ending at the ring node, SBID2 = the one
+///   starting at it, SBRNID = the ring node, FC = FCS = the point's friction (the embedded
+///   model has one coefficient), LTIME = 1e20 ms (never locks); card 2: DIRECT = 0 (slips
+///   both ways), LCNFFD = LCNFFS = 0 (no normal-force-dependent friction), K, FUNCID, DC blank;
+/// - `*ELEMENT_SEATBELT_SENSOR`: SBSTYP = 3 (time), SBSFL = 0 (active), TIME = 0 ms;
+/// - `*ELEMENT_SEATBELT_RETRACTOR`: SBRNID = the retractor node, SBID = the last belt element,
+///   SID1 = the sensor, TDEL = 0, PULL = `retractor.lock_payout_mm` (50.8 mm), LLCID = ULCID =
+///   the retractor curve, LFED = 0 (default). Unlocked, LS-DYNA's retractor holds the force of
+///   the loading curve's first point (keyword manual remarks): the curve starts at
+///   `(0, retractor.force_kn)` (14 N) and rises by [`LOCKED_RETRACTOR_KN_PER_MM`] to
+///   [`LOCKED_CURVE_PULLOUT_MM`];
+/// - `*BOUNDARY_SPC_NODE`: DOFX = DOFY = DOFZ = 1, rotations free (a belt node carries no
+///   moment); `*CONSTRAINED_EXTRA_NODES_NODE`: PID = [`BeltIds::booster_rigid_part`].
 pub fn belt_cards(
     deck: &mut Deck,
     routed: &Routed,
@@ -261,6 +283,7 @@ pub fn belt_cards(
     ids: &BeltIds,
 ) -> Result<(), BeltExportError> {
     let mesh = belt_mesh(routed)?;
+    let errors_before = deck.errors().len();
     let pts = &routed.points;
     let last = pts.len() - 1;
     if pts[last].kind != "retractor" {
@@ -274,9 +297,9 @@ pub fn belt_cards(
     let (load_curve, retractor_curve) = (ids.first_curve, ids.first_curve + 1);
 
     deck.comment(&format!(
-        "routed belt (pipeline step 5): {} points, {} spans, {} elements, {:.1} mm webbing;\n\
-         pretension at the retractor {:.4} kN, retractor payout over the routing {:.1} mm.\n\
-         Units mm, ms, kg, kN.",
+        "routed belt (pipeline step 5): {} points, {} spans, {} elements,\n\
+         webbing {:.1} mm; pretension at the retractor {:.4} kN;\n\
+         retractor payout over the routing {:.1} mm. Units mm, ms, kg, kN.",
         pts.len(),
         routed.spans.len(),
         mesh.elements.len(),
@@ -295,15 +318,16 @@ pub fn belt_cards(
         .map(|p| (p[0], p[1]))
         .collect();
     deck.comment(&format!(
-        "webbing load (kN) vs engineering strain: linear, EA = {} kN (RouteSettings), to {} \
-         strain;\nthe same curve unloads (elastic: no point below it is taken as yield)",
+        "webbing load (kN) vs engineering strain: linear, EA = {:.3} kN\n\
+         (RouteSettings) to {} strain; the same curve unloads (elastic: no\n\
+         point below it is taken as yield)",
         s.webbing_ea_kn, CURVE_MAX_STRAIN
     ));
     deck.define_curve(load_curve, "webbing load (kN) vs strain", &pts_curve);
     let lmin = LMIN_FRACTION * s.element_length_mm;
     deck.comment(&format!(
-        "MPUL = webbing mass per length (kg/mm); LMIN = {LMIN_FRACTION} x the {} mm target \
-         element length",
+        "MPUL: webbing mass per length (kg/mm); LMIN = {LMIN_FRACTION} x the\n\
+         {} mm target element length",
         s.element_length_mm
     ));
     deck.mat_seatbelt(
@@ -370,18 +394,17 @@ pub fn belt_cards(
         let path: f64 = els.iter().map(|(_, e)| e.length_mm).sum();
         let d = path - sp.webbing_mm;
         let state = if d >= 0.0 {
-            format!(
-                "stretched by {d:.4} mm (mean tension {:.4} kN): starts stress-free (SLEN 0)",
-                sp.tension_kn
-            )
+            format!("stretched by {d:.4} mm, starts stress-free (SLEN 0)")
         } else {
-            format!("slack by {:.4} mm: SLEN carries it", -d)
+            format!("slack by {:.4} mm, carried by SLEN", -d)
         };
         deck.comment(&format!(
-            "span {k} {} -> {}: {} elements, path {path:.4} mm, webbing {:.4} mm, {state}",
+            "span {k} {} -> {}: {} elements, mean tension {:.4} kN,\n  \
+             path {path:.4} mm, webbing {:.4} mm:\n  {state}",
             sp.from,
             sp.to,
             els.len(),
+            sp.tension_kn,
             sp.webbing_mm
         ));
         for &(i, e) in &els {
@@ -430,7 +453,7 @@ pub fn belt_cards(
             )));
         };
         deck.comment(&format!(
-            "slipring {} (held by {}): friction {} (static = dynamic), wrap {:.1} deg",
+            "slipring {} (held by {}): FC = FCS = {}, wrap {:.1} deg",
             p.name, p.held_by, p.friction, p.wrap_deg
         ));
         deck.slipring(&Slipring {
@@ -450,10 +473,11 @@ pub fn belt_cards(
     let f0 = retractor.force_kn;
     let lock = retractor.lock_payout_mm;
     deck.comment(&format!(
-        "retractor: unlocked it holds the first force of LLCID, {f0} kN (the spool); a time\n\
-         sensor fires at 0 ms, TDEL = 0, so it locks after PULL = {lock} mm of pull-out; locked:\n\
-         {LOCKED_RETRACTOR_KN_PER_MM} kN/mm of further pull-out (estimate), unloading on the \
-         same curve"
+        "retractor: unlocked it holds the first force of LLCID, {f0} kN (the\n\
+         spool); a time sensor fires at 0 ms, TDEL = 0, so it locks after\n\
+         PULL = {lock} mm of pull-out; locked: {LOCKED_RETRACTOR_KN_PER_MM} kN/mm of further \
+         pull-out\n\
+         (estimate), unloading on the same curve"
     ));
     let locked = f0 + LOCKED_RETRACTOR_KN_PER_MM * LOCKED_CURVE_PULLOUT_MM;
     deck.define_curve(
@@ -552,7 +576,8 @@ pub fn belt_cards(
             }
         }
     }
-    if let Some(e) = deck.errors().first() {
+    // typed helpers record their errors in the deck: report the first one they made here
+    if let Some(e) = deck.errors().get(errors_before) {
         return Err(e.clone().into());
     }
     Ok(())

@@ -1,6 +1,6 @@
 //! The standalone belt deck of a hand-built routed belt is read by the independent parser
 //! `dynars` with no validation errors (references resolve with connectivity, no duplicate
-//! ids), every belt node reads back at its routed position (1e-3 mm), and there is one
+//! ids), no line is wider than 80 columns, every belt node reads back at its routed position (1e-3 mm), and there is one
 //! `*ELEMENT_SEATBELT` block per element, as many elements as path segments plus one strap
 //! element per strap point.
 
@@ -55,6 +55,13 @@ fn belt_deck_parses_clean_and_reads_back_nodes_and_elements() {
     )
     .unwrap();
     assert!(text.starts_with("*KEYWORD\n") && text.ends_with("*END\n"));
+    // fixed format: every line, comments included, within 80 columns
+    let wide: Vec<&str> = text.lines().filter(|l| l.len() > 80).collect();
+    assert!(
+        wide.is_empty(),
+        "lines over 80 columns:\n{}",
+        wide.join("\n")
+    );
     let (_dir, deck) = belt_fixture::parsed(&text);
     let errors = oracle_errors(&deck, &text);
     assert!(

@@ -50,10 +50,10 @@ fn each_span_keeps_its_webbing() {
     }
     let comments = text
         .lines()
-        .filter(|l| l.starts_with("$ span ") && l.contains("webbing"))
+        .filter(|l| l.starts_with("$ span ") && l.contains(" elements, mean tension "))
         .count();
     assert_eq!(comments, r.spans.len());
-    assert!(text.contains(&format!("slack by {SLACK_MM:.4} mm")));
+    assert!(text.contains(&format!("$   slack by {SLACK_MM:.4} mm, carried by SLEN")));
 
     // material: mass per length, load curve slope EA, unloading on the same curve
     let mat = deck.keywords("MAT_SEATBELT").next().unwrap();
