@@ -76,8 +76,14 @@ fn study_summary(graph: &Graph, store: &Store) -> String {
         let example = t
             .rows
             .iter()
-            .find(|r| r.settled.is_some())
-            .map(|r| format!("design-{:04}/settle", r.design))
+            .find(|r| r.routed == "routed")
+            .map(|r| format!("design-{:04}/route-{}", r.design, r.lap_anchor))
+            .or_else(|| {
+                t.rows
+                    .iter()
+                    .find(|r| r.settled.is_some())
+                    .map(|r| format!("design-{:04}/settle", r.design))
+            })
             .or_else(|| {
                 t.rows
                     .iter()
@@ -85,13 +91,18 @@ fn study_summary(graph: &Graph, store: &Store) -> String {
                     .map(|r| format!("design-{:04}/position", r.design))
             })
             .unwrap_or_else(|| n.path.clone());
+        let per = if sum.variants > 0 {
+            "one row per design and lap-anchor variant"
+        } else {
+            "one row per design"
+        };
         let store_arg = if store.root == std::path::Path::new("cache") {
             String::new()
         } else {
             format!(" --store {}", store.root.display())
         };
         s.push_str(&format!(
-            "{}: {}\nresults: dag export {}{store_arg} --to results/   (CSV, one row per design)\n         dag explain {example}{store_arg}   (where its numbers came from)\n",
+            "{}: {}\nresults: dag export {}{store_arg} --to results/   (CSV, {per})\n         dag explain {example}{store_arg}   (where its numbers came from)\n",
             n.path,
             sum.line(),
             n.path,

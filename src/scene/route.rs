@@ -28,8 +28,8 @@ use crate::geom::ShapeKind;
 use crate::geom::na::{Q, V3, arr3, quat, v3};
 use crate::occupant::{OccupantModel, SegmentId};
 use crate::sim::{
-    Belt, BeltParams, BeltPoint, BodyHandle, IntegrationParameters, Obstacle,
-    ObstacleShape, PointKind, RigidBody, SimError, WebbingLaw, World,
+    Belt, BeltParams, BeltPoint, BodyHandle, IntegrationParameters, Obstacle, ObstacleShape,
+    PointKind, RigidBody, SimError, WebbingLaw, World,
 };
 
 /// Occupant segments the routing uses (paper Appendix F: torso, thighs, the buckle-side
@@ -127,7 +127,6 @@ pub enum RouteError {
     #[error("solver: {0}")]
     Solver(#[from] SimError),
 }
-
 
 /// The obstacle of a segment's contact shape, in the segment frame.
 fn shape_obstacle(
@@ -546,8 +545,6 @@ pub fn route(
         frames,
     })
 }
-
-
 
 /// Length of a ring's strap (0 when rigid).
 fn attachment_strap(r: &crate::booster::Slipring) -> f64 {

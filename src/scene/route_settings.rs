@@ -37,6 +37,10 @@ impl LapAnchorChoice {
 pub struct RouteSettings {
     /// Lap-anchor variant (a node per variant shares the settled state).
     pub lap_anchor: LapAnchorChoice,
+    /// Lap anchor coordinates replacing the bench's pair for this variant (mm, global;
+    /// `None`: the bench's forward or aft pair). A routing parameter, so moving an anchor
+    /// reruns routing and what follows, never the bench, booster, positioning or settling.
+    pub lap_anchors_mm: Option<crate::booster::AnchorPair>,
     /// Webbing stiffness EA (kN per unit strain). estimate: facts.md gives the common
     /// modelling choice of 6-8 % elongation at 10 kN; 7 % gives 142.9 kN.
     pub webbing_ea_kn: f64,
@@ -125,6 +129,7 @@ impl Default for RouteSettings {
     fn default() -> Self {
         Self {
             lap_anchor: LapAnchorChoice::Forward,
+            lap_anchors_mm: None,
             webbing_ea_kn: 10.0 / 0.07,
             webbing_mass_kg_per_mm: 6.0e-5,
             webbing_width_mm: 47.0,

@@ -419,7 +419,11 @@ impl World {
             }
         }
         for belt in &self.belts {
-            ke += belt.kinetic_energy_j();
+            let k = belt.kinetic_energy_j();
+            ke += k;
+            if k > most.0 {
+                most = (k, &belt.name);
+            }
         }
         let retractors: f64 = self.belts.iter().map(|b| b.retractor_work_j).sum();
         let bound =

@@ -184,7 +184,8 @@ pub fn write_routed(
         &format!("dag {node}: routed belt"),
     )
     .map_err(|e| StageError::msg(e.to_string()))?;
-    let mut csv = crate::export::csv::CsvWriter::new(&["span", "from", "to", "x_mm", "y_mm", "z_mm"]);
+    let mut csv =
+        crate::export::csv::CsvWriter::new(&["span", "from", "to", "x_mm", "y_mm", "z_mm"]);
     for (k, sp) in routed.spans.iter().enumerate() {
         for p in &sp.path_mm {
             csv.row(&[

@@ -84,9 +84,10 @@ impl DomainStage for RouteStage {
         (Accepted(settled), Accepted(booster), bench, occ): Self::In,
         _: &StageCtx<'_>,
     ) -> Result<Produced<Self::Out>, StageError> {
-        let anchors = match s.lap_anchor {
-            LapAnchorChoice::Forward => &bench.lap_anchors_forward,
-            LapAnchorChoice::Aft => &bench.lap_anchors_aft,
+        let anchors = match (&s.lap_anchors_mm, s.lap_anchor) {
+            (Some(pair), _) => pair,
+            (None, LapAnchorChoice::Forward) => &bench.lap_anchors_forward,
+            (None, LapAnchorChoice::Aft) => &bench.lap_anchors_aft,
         };
         match route(&occ.model, &settled, &booster, &bench, anchors, s) {
             Ok(r) => {
@@ -127,7 +128,9 @@ impl DomainStage for RouteStage {
         let booster: Booster = accepted_input(inputs, "booster")?;
         let bench = Bench::decode(inputs.one("bench")?).map_err(StageError::msg)?;
         let settled: Settled = accepted_input(inputs, "settled")?;
-        super::files::write_routed(node, &routed, &occ.model, &settled, &booster, &bench, s, dir)
-            .map(Some)
+        super::files::write_routed(
+            node, &routed, &occ.model, &settled, &booster, &bench, s, dir,
+        )
+        .map(Some)
     }
 }

@@ -1,13 +1,14 @@
-//! The study table: one row per design with what each pipeline step made of it (built or
-//! rejected and why, mass, chosen seed, PSIS gap, Table A2 steps, settling figures and
-//! flags), as JSON and CSV.
+//! The study table: one row per design, or per routed variant when the routes are bound
+//! (`routes_forward`, `routes_aft`: one row per design and lap-anchor variant), with what
+//! each pipeline step made of it (built or rejected and why, mass, chosen seed, PSIS gap,
+//! Table A2 steps, settling figures and flags, routing and belt fit), as JSON and CSV.
 use super::artifacts::Positioned;
-use super::typed::{Artifact, DomainStage, NoSettings, Produced};
+use super::typed::{Artifact, DomainStage, NoSettings, OptionalList, Produced};
 use super::verdict::Verdict;
 use crate::booster::Booster;
 use crate::engine::stage::{Inputs, StageCtx, StageError};
 use crate::export::csv::CsvWriter;
-use crate::scene::Settled;
+use crate::scene::{Routed, Settled};
 use crate::study::Design;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -41,6 +42,18 @@ pub struct Row {
     pub residual_ke_mj: Option<f64>,
     pub vertical_force_ratio: Option<f64>,
     pub settle_time_ms: Option<f64>,
+    /// `routed`, `rejected: <check>`, `not run`, or empty when the table has no routes.
+    pub routed: String,
+    /// Belt flags of the routed variant (`belt-twisted shoulder-belt-on-neck ...`).
+    pub belt_flags: String,
+    /// Belt fit (`scene::belt_fit` module doc: definitions and signs).
+    pub lap_belt_to_asis_mm: Option<f64>,
+    pub lap_belt_on_thighs: Option<bool>,
+    pub shoulder_belt_midsternum_mm: Option<f64>,
+    pub shoulder_belt_to_neck_mm: Option<f64>,
+    pub lap_belt_angle_deg: Option<f64>,
+    /// Table A6 guides the belt passes, space-separated.
+    pub sliprings: String,
     /// The first rejection's detail, if any.
     pub reason: String,
 }
@@ -58,9 +71,50 @@ fn name<T: Serialize>(v: &T) -> String {
         .unwrap_or_default()
 }
 
-/// Builds the rows; the four lists are aligned by design (the graph binds them by glob,
-/// which sorts by path).
+/// Builds the rows; the lists are aligned by design (the graph binds them by glob, which
+/// sorts by path). `routes` holds zero or more variants, each a (lap anchor, list aligned
+/// by design): with none, one row per design; else one row per design and variant.
 pub fn rows(
+    designs: &[Design],
+    boosters: &[Verdict<Booster>],
+    positions: &[Verdict<Positioned>],
+    settles: &[Verdict<Settled>],
+    routes: &[(&str, &[Verdict<Routed>])],
+) -> Vec<Row> {
+    let base = design_rows(designs, boosters, positions, settles);
+    if routes.is_empty() {
+        return base;
+    }
+    let mut out = Vec::new();
+    for (i, row) in base.into_iter().enumerate() {
+        for (anchor, list) in routes {
+            let mut r = row.clone();
+            r.lap_anchor = anchor.to_string();
+            match &list[i] {
+                Verdict::Ok(rt) => {
+                    r.routed = "routed".into();
+                    let names: Vec<&str> = rt.flags.iter().map(|f| f.name()).collect();
+                    r.belt_flags = names.join(" ");
+                    r.lap_belt_to_asis_mm = Some(rt.fit.lap_belt_to_asis_mm);
+                    r.lap_belt_on_thighs = Some(rt.fit.lap_belt_on_thighs);
+                    r.shoulder_belt_midsternum_mm = Some(rt.fit.shoulder_belt_midsternum_mm);
+                    r.shoulder_belt_to_neck_mm = Some(rt.fit.shoulder_belt_to_neck_mm);
+                    r.lap_belt_angle_deg = Some(rt.fit.lap_belt_angle_deg);
+                    r.sliprings = rt.sliprings.join(" ");
+                }
+                Verdict::Rejected(x) if x.stage == "route" => {
+                    r.routed = format!("rejected: {}", x.check);
+                    r.reason = x.detail.clone();
+                }
+                Verdict::Rejected(_) => r.routed = "not run".into(),
+            }
+            out.push(r);
+        }
+    }
+    out
+}
+
+fn design_rows(
     designs: &[Design],
     boosters: &[Verdict<Booster>],
     positions: &[Verdict<Positioned>],
@@ -91,6 +145,14 @@ pub fn rows(
                 residual_ke_mj: None,
                 vertical_force_ratio: None,
                 settle_time_ms: None,
+                routed: String::new(),
+                belt_flags: String::new(),
+                lap_belt_to_asis_mm: None,
+                lap_belt_on_thighs: None,
+                shoulder_belt_midsternum_mm: None,
+                shoulder_belt_to_neck_mm: None,
+                lap_belt_angle_deg: None,
+                sliprings: String::new(),
                 reason: String::new(),
             };
             match b {
@@ -162,6 +224,14 @@ pub fn csv(t: &StudyTable) -> Result<String, String> {
         "residual_ke_mj",
         "vertical_force_ratio",
         "settle_time_ms",
+        "routed",
+        "belt_flags",
+        "lap_belt_to_asis_mm",
+        "lap_belt_on_thighs",
+        "shoulder_belt_midsternum_mm",
+        "shoulder_belt_to_neck_mm",
+        "lap_belt_angle_deg",
+        "sliprings",
         "reason",
     ]);
     let opt = |v: Option<f64>| v.map(|x| format!("{x:.3}")).unwrap_or_default();
@@ -186,6 +256,16 @@ pub fn csv(t: &StudyTable) -> Result<String, String> {
             opt(r.residual_ke_mj),
             opt(r.vertical_force_ratio),
             opt(r.settle_time_ms),
+            r.routed.clone(),
+            r.belt_flags.clone(),
+            opt(r.lap_belt_to_asis_mm),
+            r.lap_belt_on_thighs
+                .map(|b| b.to_string())
+                .unwrap_or_default(),
+            opt(r.shoulder_belt_midsternum_mm),
+            opt(r.shoulder_belt_to_neck_mm),
+            opt(r.lap_belt_angle_deg),
+            r.sliprings.clone(),
             r.reason.clone(),
         ])
         .map_err(|e| e.to_string())?;
@@ -198,9 +278,16 @@ pub struct TableStage;
 
 impl DomainStage for TableStage {
     const NAME: &'static str = "study-table";
-    const VERSION: u32 = 2;
-    const DESCRIBE: &'static str = "study table: one row per design (booster built/rejected, mass, seed, PSIS gap, steps, settling)";
-    const INPUTS: &'static [&'static str] = &["designs", "boosters", "positions", "settles"];
+    const VERSION: u32 = 3;
+    const DESCRIBE: &'static str = "study table: one row per design, or per design and lap-anchor variant with routes (booster, mass, seed, PSIS gap, steps, settling, belt fit)";
+    const INPUTS: &'static [&'static str] = &[
+        "designs",
+        "boosters",
+        "positions",
+        "settles",
+        "routes_forward",
+        "routes_aft",
+    ];
     const OUTPUTS: &'static [&'static str] = &["table"];
     type Settings = NoSettings;
     type In = (
@@ -208,13 +295,15 @@ impl DomainStage for TableStage {
         Vec<Verdict<Booster>>,
         Vec<Verdict<Positioned>>,
         Vec<Verdict<Settled>>,
+        OptionalList<Verdict<Routed>>,
+        OptionalList<Verdict<Routed>>,
     );
     type Out = StudyTable;
 
     fn run(
         &self,
         _: &NoSettings,
-        (designs, boosters, positions, settles): Self::In,
+        (designs, boosters, positions, settles, OptionalList(fwd), OptionalList(aft)): Self::In,
         _: &StageCtx<'_>,
     ) -> Result<Produced<StudyTable>, StageError> {
         let n = designs.len();
@@ -227,8 +316,21 @@ impl DomainStage for TableStage {
                 settles.len()
             )));
         }
+        let mut routes: Vec<(&str, &[Verdict<Routed>])> = Vec::new();
+        for (anchor, list) in [("forward", &fwd), ("aft", &aft)] {
+            if list.is_empty() {
+                continue;
+            }
+            if list.len() != n {
+                return Err(StageError::msg(format!(
+                    "inputs are not aligned: {n} designs, {} routes_{anchor} (bind them with matching globs)",
+                    list.len()
+                )));
+            }
+            routes.push((anchor, list));
+        }
         Ok(StudyTable {
-            rows: rows(&designs, &boosters, &positions, &settles),
+            rows: rows(&designs, &boosters, &positions, &settles, &routes),
         }
         .into())
     }
@@ -266,15 +368,35 @@ pub struct Summary {
     /// Settled at rest with no flag; settled with flags (per flag name).
     pub settled: usize,
     pub settle_flagged: BTreeMap<String, usize>,
+    /// Routed variants (0 when the table has no routes): routed, rejected per check,
+    /// routed with belt flags (per flag name).
+    pub variants: usize,
+    pub routed: usize,
+    pub route_rejected: BTreeMap<String, usize>,
+    pub belt_flagged: BTreeMap<String, usize>,
 }
 
 impl Summary {
     pub fn of(t: &StudyTable) -> Summary {
-        let mut s = Summary {
-            designs: t.rows.len(),
-            ..Summary::default()
-        };
+        let mut s = Summary::default();
+        let mut seen = std::collections::BTreeSet::new();
         for r in &t.rows {
+            if !r.routed.is_empty() {
+                s.variants += 1;
+                if r.routed == "routed" {
+                    s.routed += 1;
+                    for f in r.belt_flags.split_whitespace() {
+                        *s.belt_flagged.entry(f.to_string()).or_default() += 1;
+                    }
+                } else if let Some(check) = r.routed.strip_prefix("rejected: ") {
+                    *s.route_rejected.entry(check.to_string()).or_default() += 1;
+                }
+            }
+            // the design's own columns count once (a row per variant repeats them)
+            if !seen.insert(r.design) {
+                continue;
+            }
+            s.designs += 1;
             if let Some(check) = r.booster.strip_prefix("rejected: ") {
                 *s.rejected.entry(format!("booster {check}")).or_default() += 1;
             } else if let Some(check) = r.position.strip_prefix("rejected: ") {
@@ -328,6 +450,37 @@ impl Summary {
                 String::new()
             } else {
                 format!(", flagged: {}", flagged.join(", "))
+            }
+        ) + &self.routing_line()
+    }
+
+    /// `; routing: 52 of 60 variants routed, 8 rejected (route-energy-growth 8), flagged: ...`
+    /// (empty without routes).
+    fn routing_line(&self) -> String {
+        if self.variants == 0 {
+            return String::new();
+        }
+        let join = |m: &BTreeMap<String, usize>| {
+            m.iter()
+                .map(|(k, n)| format!("{k} {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let rejected: usize = self.route_rejected.values().sum();
+        format!(
+            "; routing: {} of {} variants routed, {} rejected{}{}",
+            self.routed,
+            self.variants,
+            rejected,
+            if rejected == 0 {
+                String::new()
+            } else {
+                format!(" ({})", join(&self.route_rejected))
+            },
+            if self.belt_flagged.is_empty() {
+                String::new()
+            } else {
+                format!(", belt flags: {}", join(&self.belt_flagged))
             }
         )
     }

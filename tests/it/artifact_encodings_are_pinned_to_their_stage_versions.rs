@@ -179,6 +179,7 @@ fn artifact_encodings_are_pinned_to_their_stage_versions() {
                 }),
             ],
             &[settled.clone(), not_run],
+            &[],
         ),
     };
 

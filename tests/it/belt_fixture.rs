@@ -159,6 +159,7 @@ pub fn routed() -> Routed {
         .collect();
     let webbing = spans.iter().map(|s| s.webbing_mm).sum();
     Routed {
+        lap_anchor: "forward".into(),
         points,
         spans,
         sliprings: vec![

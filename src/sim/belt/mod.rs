@@ -207,9 +207,10 @@ impl Belt {
     pub fn sweep_out(&mut self, bodies: &BodySet, dir: V3, clearance: f64, max_mm: f64) -> usize {
         let placed: Vec<PlacedObstacle> = self.obstacles.iter().map(|o| o.place(bodies)).collect();
         let blocked = |x: &V3| {
-            placed
-                .iter()
-                .any(|po| po.distance(x, clearance).is_some_and(|(d, _)| d < clearance))
+            placed.iter().any(|po| {
+                po.distance(x, clearance)
+                    .is_some_and(|(d, _)| d < clearance)
+            })
         };
         let mut moved = 0;
         for s in &mut self.spans {
@@ -261,7 +262,10 @@ impl Belt {
     /// that starts pressed against an obstacle brings it into the world's energy bound.
     pub fn stored_contact_energy_j(&self, bodies: &BodySet) -> f64 {
         let placed: Vec<PlacedObstacle> = self.obstacles.iter().map(|o| o.place(bodies)).collect();
-        let (k, r) = (self.params.contact_stiffness_kn_per_mm, self.params.contact_radius_mm);
+        let (k, r) = (
+            self.params.contact_stiffness_kn_per_mm,
+            self.params.contact_radius_mm,
+        );
         let mut e = 0.0;
         for s in &self.spans {
             for x in &s.nodes {
@@ -497,7 +501,11 @@ impl Belt {
             for i in 0..s.nodes.len() {
                 // mass damping of the motion across the belt only: webbing sliding along
                 // its own path (reeled in, passing a ring) is not damped
-                let before = if i == 0 { pa.position_mm } else { s.nodes[i - 1] };
+                let before = if i == 0 {
+                    pa.position_mm
+                } else {
+                    s.nodes[i - 1]
+                };
                 let after = s.nodes.get(i + 1).copied().unwrap_or(pb.position_mm);
                 let v = s.velocities[i];
                 let across = match (after - before).try_normalize(1e-9) {
