@@ -4,7 +4,8 @@
 //! level column's number of levels.
 //!
 //! `cargo run --release --example export_unit_points -- N SEED OUT.csv [free]`
-//! Optional environment overrides for experiments: `LEVEL_WEIGHT`, `MOVES_PER_POINT`.
+//! Optional environment overrides for experiments: `MIXED_WEIGHT`, `DISCREPANCY_WEIGHT`,
+//! `MOVES_PER_POINT`, `MAX_PAIR_UPDATES`.
 use dag::booster::{BenchSettings, BoosterSettings, build_bench, check};
 use dag::study::{ParamSpace, Realizer, RuleSettings, SamplerSettings, sample_designs_with};
 use std::fmt::Write as _;
@@ -19,8 +20,14 @@ fn main() {
         seed,
         ..SamplerSettings::default()
     };
-    if let Ok(v) = std::env::var("LEVEL_WEIGHT") {
-        settings.level_weight = v.parse().expect("LEVEL_WEIGHT");
+    if let Ok(v) = std::env::var("MIXED_WEIGHT") {
+        settings.mixed_weight = v.parse().expect("MIXED_WEIGHT");
+    }
+    if let Ok(v) = std::env::var("DISCREPANCY_WEIGHT") {
+        settings.discrepancy_weight = v.parse().expect("DISCREPANCY_WEIGHT");
+    }
+    if let Ok(v) = std::env::var("MAX_PAIR_UPDATES") {
+        settings.max_pair_updates = v.parse().expect("MAX_PAIR_UPDATES");
     }
     if let Ok(v) = std::env::var("MOVES_PER_POINT") {
         settings.moves_per_point = v.parse().expect("MOVES_PER_POINT");

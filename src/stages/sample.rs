@@ -142,7 +142,9 @@ impl DomainStage for Sample {
     // 2: Appendix B fits A6/A7 re-derived, lap windows as 2-D regions, booster feasibility
     // constraint, level-weighted objective with a budget growing with n (issue 9).
     // 3: the checks run on the `seat` input, not on a bench of the node's own settings.
-    const VERSION: u32 = 3;
+    // 4: objective = continuous phi_p + mixed phi_p + centred L2 discrepancy, budget
+    // 3,000 moves per point capped by pair updates (issue 9 item 4).
+    const VERSION: u32 = 4;
     const DESCRIBE: &'static str = "step 1: maximin design over Table II + anchor + posture, Appendix B rules; one output per design";
     const INPUTS: &'static [&'static str] = &["seat"];
     const OUTPUTS: &'static [&'static str] = &["table"];

@@ -4,8 +4,9 @@
 //! Mechanism: the sampler works in a unit hypercube over *independent* coordinates
 //! (`UnitPoint`: 13 continuous in [0, 1], 7 categorical level indices; `unit.rs`). It starts
 //! from a random Latin hypercube and runs simulated annealing on Morris & Mitchell's phi_p
-//! (`phi_p.rs`, categorical mismatch = distance 1), swapping two points' values in one
-//! column so the LHS property and the level balance survive. `Realizer::realize` then maps
+//! of the continuous coordinates, phi_p of all coordinates (a categorical mismatch counts
+//! as distance 1) and the centred L2 discrepancy (`phi_p.rs`, `sampler.rs`), swapping two points' values
+//! in one column so the LHS property and the level balance survive. `Realizer::realize` then maps
 //! every point to a `Design` obeying every rule (`rules.rs`): a dependent parameter's own unit
 //! coordinate is mapped into the band its independents allow (fit line +/- band, clipped to
 //! the space), and the independents' ranges are narrowed in advance so every band is
@@ -29,7 +30,7 @@ pub use error::StudyError;
 pub use estimates::{LinearFit, RuleSettings, ShoulderWindow};
 pub use lhs::{latin_hypercube, random_lhs};
 pub use params::{Design, Interval, LapAnchor, ParamSpace, Posture, table_ii};
-pub use phi_p::{Metric, distance, min_distance, phi_p};
+pub use phi_p::{Metric, centred_l2_discrepancy, distance, min_distance, phi_p};
 pub use rules::{Realizer, realize};
 pub use sampler::{SamplerSettings, resample, sample, sample_with};
 pub use unit::{ActiveMask, ContinuousCoord, LevelCoord, UnitPoint};

@@ -102,6 +102,44 @@ pub fn min_distance(points: &[UnitPoint], metric: Metric) -> f64 {
         .unwrap_or(f64::INFINITY)
 }
 
+/// Centred L2 discrepancy of the points' continuous coordinates (Hickernell 1998), squared,
+/// as scipy's `qmc.discrepancy(method="CD")` reports it: `(13/12)^d - 2/n sum_i prod_k (1 +
+/// |z_ik|/2 - z_ik^2/2) + 1/n^2 sum_ij prod_k (1 + |z_ik|/2 + |z_jk|/2 - |x_ik - x_jk|/2)`,
+/// `z = x - 1/2`. Smaller is more uniform; 0 for no points.
+pub fn centred_l2_discrepancy(points: &[UnitPoint]) -> f64 {
+    let Some(first) = points.first() else {
+        return 0.0;
+    };
+    let n = points.len() as f64;
+    let d = first.continuous.len() as i32;
+    let single: f64 = points
+        .iter()
+        .map(|p| {
+            p.continuous
+                .iter()
+                .map(|&a| {
+                    let z = (a - 0.5).abs();
+                    1.0 + 0.5 * z - 0.5 * z * z
+                })
+                .product::<f64>()
+        })
+        .sum();
+    let mut pair = 0.0;
+    for p in points {
+        for q in points {
+            pair += p
+                .continuous
+                .iter()
+                .zip(&q.continuous)
+                .map(|(&a, &b)| {
+                    1.0 + 0.5 * (a - 0.5).abs() + 0.5 * (b - 0.5).abs() - 0.5 * (a - b).abs()
+                })
+                .product::<f64>();
+        }
+    }
+    (13.0f64 / 12.0).powi(d) - 2.0 / n * single + pair / (n * n)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -130,6 +168,22 @@ mod tests {
             .collect();
         let expect = (4.0 + 2.0 * 2f64.powf(-1.0)).powf(1.0 / 2.0);
         assert!((phi_p(&pts, 2.0, Metric::Euclidean) - expect).abs() < 1e-14);
+    }
+
+    #[test]
+    fn centred_l2_discrepancy_matches_scipy() {
+        // scipy.stats.qmc.discrepancy(x, method="CD") of these four points (scipy 1.x).
+        let x = [
+            [0.1, 0.7, 0.35],
+            [0.9, 0.2, 0.55],
+            [0.4, 0.95, 0.05],
+            [0.6, 0.45, 0.8],
+        ];
+        let pts: Vec<_> = x.iter().map(|c| pt(c, &[])).collect();
+        assert!((centred_l2_discrepancy(&pts) - 0.06358620500578649).abs() < 1e-15);
+        // Two points (0, 1) in 1-D: 13/12 - (2/2)(1.125 + 1.125) + (1.5 + 1.5 + 2 * 1) / 4.
+        let two = [pt(&[0.0], &[]), pt(&[1.0], &[])];
+        assert!((centred_l2_discrepancy(&two) - 1.0 / 12.0).abs() < 1e-15);
     }
 
     #[test]
