@@ -144,7 +144,8 @@ impl DomainStage for Sample {
     // 3: the checks run on the `seat` input, not on a bench of the node's own settings.
     // 4: objective = continuous phi_p + mixed phi_p + centred L2 discrepancy, budget
     // 3,000 moves per point capped by pair updates (issue 9 item 4).
-    const VERSION: u32 = 4;
+    // 5: the fixed shoulder guide window is a 2-D region, not the Table II box.
+    const VERSION: u32 = 5;
     const DESCRIBE: &'static str = "step 1: maximin design over Table II + anchor + posture, Appendix B rules; one output per design";
     const INPUTS: &'static [&'static str] = &["seat"];
     const OUTPUTS: &'static [&'static str] = &["table"];

@@ -56,14 +56,34 @@ impl LinearFit {
     }
 }
 
-/// The shoulder guide window for full boosters in the seatback frame (mm).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// The shoulder guide position window of the fixed guide, the only shoulder guide type with
+/// a position (full boosters; a backless booster's flexible or free guide has none, Appendix
+/// B): one convex region of the seatback frame in `(x_mm, y_mm)` = (Table II #19
+/// anterior/posterior, #20 lateral offset from the centreline). Sampled like a lap window:
+/// `x` over the region's x extent, then `y` over the region's slice at that `x`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShoulderWindow {
-    /// Anterior/posterior range, mm.
-    pub x_mm: Interval,
-    /// Lateral offset range of each guide from the centreline, mm.
-    pub y_mm: Interval,
+    /// Convex polygon, vertices `[x_mm, y_mm]`, in order (either sense).
+    pub polygon_xy_mm: Vec<[f64; 2]>,
+}
+
+impl ShoulderWindow {
+    /// The window as a one-region position window (no angle), for `ResolvedWindow`.
+    pub(crate) fn as_window(&self) -> LapWindow {
+        LapWindow {
+            regions: vec![region(
+                "fixed",
+                &self.polygon_xy_mm,
+                Interval::new(0.0, 0.0),
+            )],
+        }
+    }
+
+    /// True if the guide position `(x_mm, y_mm)` lies in the window (boundary included).
+    pub fn contains(&self, x_mm: f64, y_mm: f64) -> bool {
+        self.as_window().region_at(x_mm, y_mm).is_some()
+    }
 }
 
 /// The Appendix B dependency rules' numbers. All defaults are estimates (figures not in
@@ -132,7 +152,20 @@ pub struct RuleSettings {
     /// band, (20.6, 10.0), (206.4, -3.9), (206.4, 30.0), (20.6, 50.0) mm; no angle (Appendix
     /// B: "the slipring window does not have an angle range defined"), stored `[0, 0]`.
     pub lap_slipring: LapWindow,
-    /// Estimate: Fig. A4 not in text; full-booster shoulder window = Table II x/y box.
+    /// Estimate: Fig. A4 not in text. The fixed (full-booster) shoulder guide window. Table
+    /// II makes #19 (x, anterior/posterior, -71.0..74.2 mm) and #20 (y, lateral offset,
+    /// 100.7..264.0 mm) depend on each other and on the guide type (#18), so the window is a
+    /// 2-D region, not the box. Argued relation: the guides sit at the shoulder on the
+    /// seatback's sides, so the further out they are the further forward the side wings that
+    /// carry them reach, and the closer in, the further back (at or behind the seatback
+    /// surface, beside the neck) they must sit; the offset and the fore/aft position co-vary
+    /// positively. The window is the hexagon (-71.0, 100.7), (-71.0, 180.0), (20.0, 264.0),
+    /// (74.2, 264.0), (74.2, 180.0), (-20.0, 100.7) mm: it keeps both Table II ranges whole
+    /// but cuts the two corners that contradict the relation, guides far forward at the
+    /// narrowest spacing (x > -20 mm at y 100.7 mm, well forward of the seatback where the
+    /// child's shoulders are) and far aft at the widest (x < 20 mm at y 264 mm, behind wings
+    /// that reach that far out). The corner cuts (legs 94.2 x 79.3 and 91 x 84 mm) leave 68 %
+    /// of the box.
     pub shoulder_full: ShoulderWindow,
 }
 
@@ -209,9 +242,18 @@ impl Default for RuleSettings {
                     no_angle,
                 )],
             },
-            shoulder_full: ShoulderWindow {
-                x_mm: SHOULDER_GUIDE_X_MM,
-                y_mm: SHOULDER_GUIDE_Y_MM,
+            shoulder_full: {
+                let (x, y) = (SHOULDER_GUIDE_X_MM, SHOULDER_GUIDE_Y_MM);
+                ShoulderWindow {
+                    polygon_xy_mm: vec![
+                        [x.min, y.min],
+                        [x.min, 180.0],
+                        [20.0, y.max],
+                        [x.max, y.max],
+                        [x.max, 180.0],
+                        [-20.0, y.min],
+                    ],
+                }
             },
         }
     }
@@ -265,18 +307,33 @@ impl RuleSettings {
         )?;
         check_band("cushion_length_1_band_mm", self.cushion_length_1_band_mm)?;
         check_band("cushion_angle_2_band_deg", self.cushion_angle_2_band_deg)?;
-        let sh = &self.shoulder_full;
-        let windows: [(&str, &Interval, (f64, f64)); 3] = [
-            (
-                "cushion_depth_backless_mm",
-                &self.cushion_depth_backless_mm,
-                (0.0, 1000.0),
-            ),
-            ("shoulder_full.x_mm", &sh.x_mm, POS),
-            ("shoulder_full.y_mm", &sh.y_mm, (0.0, 1000.0)),
-        ];
-        for (name, iv, (lo, hi)) in windows {
-            check_interval(name, iv, lo, hi)?;
+        check_interval(
+            "cushion_depth_backless_mm",
+            &self.cushion_depth_backless_mm,
+            0.0,
+            1000.0,
+        )?;
+        let sh = &self.shoulder_full.polygon_xy_mm;
+        if sh
+            .iter()
+            .any(|v| v[0].abs() > POS.1 || !(0.0..=POS.1).contains(&v[1]))
+        {
+            return Err(StudyError::BadRule {
+                parameter: "shoulder_full.polygon_xy_mm".to_string(),
+                value: f64::NAN,
+                reason: format!(
+                    "vertices must have x within +/-{0} mm and a lateral offset y in [0, {0}] mm",
+                    POS.1
+                ),
+            });
+        }
+        if !is_convex(sh) {
+            return Err(StudyError::BadRule {
+                parameter: "shoulder_full.polygon_xy_mm".to_string(),
+                value: sh.len() as f64,
+                reason: "must be a convex polygon of >= 3 finite vertices with non-zero area"
+                    .to_string(),
+            });
         }
         for (name, w) in [
             ("lap_wide", &self.lap_wide),

@@ -62,7 +62,9 @@ pub struct Realizer {
     lap_wide: Option<ResolvedWindow>,
     lap_narrow: Option<ResolvedWindow>,
     lap_slipring: Option<ResolvedWindow>,
-    shoulder_full: (Interval, Interval),
+    /// The fixed shoulder guide window clipped to the space's x/y box (`None` without full
+    /// boosters).
+    shoulder_full: Option<ResolvedWindow>,
     level_counts: [usize; L::COUNT],
 }
 
@@ -165,16 +167,6 @@ impl Realizer {
 
         let lap_types = &s.lap_guide_type;
         let need = |t: LapGuide| lap_types.contains(&t);
-        let clip =
-            |name: &str, needed: bool, w: &Interval, sp: &Interval| match (needed, w.intersect(sp))
-            {
-                (_, Some(iv)) => Ok(iv),
-                (false, None) => Ok(*sp),
-                (true, None) => Err(infeasible(
-                    name,
-                    "the rule window does not meet the space's range",
-                )),
-            };
         let resolve = |name: &str, needed: bool, w: &LapWindow, angled: bool| {
             if !needed {
                 return Ok(None);
@@ -214,21 +206,23 @@ impl Realizer {
             &r.lap_slipring,
             false,
         )?;
-        let sh = &r.shoulder_full;
-        let shoulder_full = (
-            clip(
-                "shoulder_guide_x_mm (full window)",
-                has_full,
-                &sh.x_mm,
-                &s.shoulder_guide_x_mm,
-            )?,
-            clip(
-                "shoulder_guide_y_mm (full window)",
-                has_full,
-                &sh.y_mm,
-                &s.shoulder_guide_y_mm,
-            )?,
-        );
+        let shoulder_full = if has_full {
+            Some(
+                ResolvedWindow::new(
+                    &r.shoulder_full.as_window(),
+                    &s.shoulder_guide_x_mm,
+                    &s.shoulder_guide_y_mm,
+                )
+                .ok_or_else(|| {
+                    infeasible(
+                        "shoulder_guide_x_mm",
+                        "the full-booster shoulder window does not meet the space's x/y box",
+                    )
+                })?,
+            )
+        } else {
+            None
+        };
 
         let level_counts = [
             s.booster_type.len(),
@@ -308,8 +302,12 @@ impl Realizer {
         continuous[C::LapGuideX.index()] = lap_x;
         continuous[C::LapGuideZ.index()] = lap_z;
         continuous[C::LapGuideAngle.index()] = lap_angle;
-        continuous[C::ShoulderGuideX.index()] = full && wide(&self.shoulder_full.0);
-        continuous[C::ShoulderGuideY.index()] = full && wide(&self.shoulder_full.1);
+        let (sh_x, sh_y) = self
+            .shoulder_full
+            .as_ref()
+            .map_or((false, false), |w| w.varies());
+        continuous[C::ShoulderGuideX.index()] = full && sh_x;
+        continuous[C::ShoulderGuideY.index()] = full && sh_y;
         let mut levels: Vec<bool> = self.level_counts.iter().map(|&k| k > 1).collect();
         levels[L::ShoulderGuideBackless.index()] &= backless;
         ActiveMask { continuous, levels }
@@ -406,14 +404,16 @@ impl Realizer {
             0.0
         };
 
-        // Shoulder guide: full -> fixed, inside the window; backless -> flexible or free,
+        // Shoulder guide: full -> fixed, inside its 2-D window; backless -> flexible or free,
         // position not applicable (0.0).
         let (shoulder_guide_type, sx, sy) = if full {
-            (
-                ShoulderGuide::Fixed,
-                self.shoulder_full.0.lerp(u(C::ShoulderGuideX)),
-                self.shoulder_full.1.lerp(u(C::ShoulderGuideY)),
-            )
+            // Unreachable `None`: Realizer::new resolved the window when full is sampled.
+            let w = self
+                .shoulder_full
+                .as_ref()
+                .ok_or_else(|| infeasible("booster_type", "no shoulder window"))?;
+            let (sx, sy, _) = w.map(u(C::ShoulderGuideX), u(C::ShoulderGuideY));
+            (ShoulderGuide::Fixed, sx, sy)
         } else {
             (
                 s.shoulder_guide_type_backless[lv(L::ShoulderGuideBackless)],
@@ -499,6 +499,36 @@ mod tests {
         // Angle 2 on the decreasing A7 line: the largest angle 1 gives the smallest angle 2.
         assert!((d.booster.cushion_angle_2_deg - 54.7).abs() < 1e-9);
         assert_eq!(d.booster.shoulder_guide_type, ShoulderGuide::Fixed);
+    }
+
+    #[test]
+    fn shoulder_positions_fill_the_window_but_not_the_cut_corners() {
+        let r = Realizer::new(&ParamSpace::default(), &RuleSettings::default()).unwrap();
+        let rules = RuleSettings::default();
+        let at = |ux: f64, uy: f64| {
+            let mut p = point(0.5, [0; 7]);
+            p.continuous[C::ShoulderGuideX.index()] = ux;
+            p.continuous[C::ShoulderGuideY.index()] = uy;
+            let b = r.realize(0, &p).unwrap().booster;
+            (b.shoulder_guide_x_mm, b.shoulder_guide_y_mm)
+        };
+        // Table II extremes of both parameters are reached...
+        let near =
+            |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9;
+        assert!(near(at(0.0, 0.0), (-71.0, 100.7)), "{:?}", at(0.0, 0.0));
+        assert!(near(at(1.0, 1.0), (74.2, 264.0)), "{:?}", at(1.0, 1.0));
+        // ...but the forward-narrow and aft-wide box corners are not: at the most forward
+        // x the narrowest offset is 180 mm, at the most aft x the widest is 180 mm.
+        assert!((at(1.0, 0.0).1 - 180.0).abs() < 1e-9);
+        assert!((at(0.0, 1.0).1 - 180.0).abs() < 1e-9);
+        assert!(!rules.shoulder_full.contains(74.2, 100.7));
+        assert!(!rules.shoulder_full.contains(-71.0, 264.0));
+        for i in 0..=20 {
+            for j in 0..=20 {
+                let (x, y) = at(i as f64 / 20.0, j as f64 / 20.0);
+                assert!(rules.shoulder_full.contains(x, y), "{x} {y}");
+            }
+        }
     }
 
     #[test]

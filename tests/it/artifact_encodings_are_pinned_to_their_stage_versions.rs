@@ -36,7 +36,7 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "design-table",
         "sample",
-        4,
+        5,
         "111327e12608d1f9af787abb62c6f15752dcd65ac7c5601ec7e425ff8fa1ae40",
     ),
     (

@@ -161,14 +161,10 @@ fn sample_of_500_obeys_table_ii_and_every_dependency_rule() {
             assert!(
                 rules
                     .shoulder_full
-                    .x_mm
-                    .contains(d.booster.shoulder_guide_x_mm)
-            );
-            assert!(
-                rules
-                    .shoulder_full
-                    .y_mm
-                    .contains(d.booster.shoulder_guide_y_mm)
+                    .contains(d.booster.shoulder_guide_x_mm, d.booster.shoulder_guide_y_mm),
+                "design {i}: shoulder guide ({}, {}) outside the window",
+                d.booster.shoulder_guide_x_mm,
+                d.booster.shoulder_guide_y_mm
             );
         } else {
             // Rule: backless => seatback depths 0, shoulder guide flexible or free, no position.
