@@ -3,7 +3,9 @@
 //! II (slope, sign, band: see each field) that stays inside the recorded ranges over the
 //! independent's range, and each lap guide window is a set of convex 2-D regions argued
 //! from Appendix B's words; a graph file overrides any field (`rules` table of the `sample`
-//! node, `RuleSettings`).
+//! node, `RuleSettings`). The sampler's own tuning numbers (criterion weights, move budget)
+//! are algorithm settings, not estimates of the boosters: `SamplerSettings` (`sampler.rs`,
+//! the `sampler` table) documents and overrides them.
 
 use serde::{Deserialize, Serialize};
 

@@ -49,10 +49,16 @@ pub struct SamplerSettings {
     /// Distance metric of both phi_p criteria.
     pub metric: Metric,
     /// Weight of ln phi_p over continuous + categorical coordinates (mismatch = 1) against
-    /// ln phi_p over the continuous ones (weight 1).
+    /// ln phi_p over the continuous ones (weight 1). Tuned, default 0.3: a level swap
+    /// changes only this term, so the levels are arranged on the continuous design almost
+    /// for free; measured at n = 30 (seed 1, default budget) 0.3 and 0.5 give the same mixed
+    /// criterion (0.52) while 0.5 costs 0.3 % of continuous phi_p.
     pub mixed_weight: f64,
     /// Weight of ln CD2 (centred L2 discrepancy of the continuous coordinates, squared)
-    /// against ln phi_p over the continuous ones (weight 1).
+    /// against ln phi_p over the continuous ones (weight 1). Tuned, default 0.5: without it
+    /// the maximin design's CD2 is 13-74 % above scipy's random-cd LHS (n = 30-1,000);
+    /// measured at n = 30 and 100, 0.3 leaves CD2 2.6-4.4 % higher and phi_p 0.7-1.0 % lower
+    /// than 0.5 (`scripts/bench-sampler-vs-scipy-smt.sh`).
     pub discrepancy_weight: f64,
     /// Initial temperature on the *relative* change of the objective's exponential (a move
     /// that worsens phi_p by the fraction `t0` is accepted with probability 1/e at the start).
@@ -61,13 +67,16 @@ pub struct SamplerSettings {
     pub t0: f64,
     /// Geometric cooling factor applied every `moves_per_temperature` moves (DiceDesign c = 0.95).
     pub cooling: f64,
-    /// Fixed part of the move budget.
+    /// Fixed part of the move budget (default 10,000).
     pub iterations: u32,
     /// Moves per movable point added to the budget: the budget is `iterations +
-    /// moves_per_point * m` for m new points, capped by `max_pair_updates`.
+    /// moves_per_point * m` for m new points, capped by `max_pair_updates`. Default 3,000:
+    /// at n = 30 and 100 it lowers phi_p 0.6-1.5 % against 1,000 (the old fixed 20,000 gave
+    /// 1,000 points 20 moves each).
     pub moves_per_point: u32,
-    /// Cap on the budget's cost: moves x points (a move updates one row of the n x n caches),
-    /// so a large study's run time stays bounded.
+    /// Cap on the budget's cost in pair updates, moves x points (a move costs O(n)), so a
+    /// large study's run time stays bounded. Default 75e6: 250,000 moves at n = 300, 75,000
+    /// at n = 1,000 (about 2-3 s of one core, constrained); the cap binds from n = 157.
     pub max_pair_updates: u64,
     /// Moves per temperature level; 0 (default) = budget / 200, so every run cools through
     /// the same 200 levels (DiceDesign's Imax = 100 is for its fixed it = 2000).
