@@ -1,4 +1,5 @@
-//! Sampling 30 and 1,000 study designs with the default annealing settings.
+//! Sampling 30 and 1,000 study designs with the default annealing settings, unconstrained
+//! (no booster checks): 100,000 moves at n = 30, 75,000 at n = 1,000 (the pair-update cap).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dag::study::{ParamSpace, RuleSettings, SamplerSettings, sample_designs};
