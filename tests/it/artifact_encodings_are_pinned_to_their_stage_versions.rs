@@ -7,14 +7,15 @@ use dag::booster::{BenchSettings, BoosterSettings, build, build_bench};
 use dag::engine::Digest;
 use dag::occupant::seeds::{catalog, seed_of};
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, position};
-use dag::scene::{SettleSettings, seat_geometry, settle};
+use dag::scene::{RouteSettings, SettleSettings, route, seat_geometry, settle};
 use dag::stages::artifacts::{
     DesignTable, FeasibilityReport, OccupantArtifact, Positioned, StudyTable,
 };
 use dag::stages::typed::{Artifact, DomainStage};
 use dag::stages::verdict::{Rejected, Verdict};
 use dag::stages::{
-    bench, booster, design, occupant, position as pos, sample, seed, settle as st, table,
+    bench, booster, design, occupant, position as pos, route as rt, sample, seed, settle as st,
+    table,
 };
 use dag::study::{Design, LapAnchor, Posture, UnitPoint};
 use dag::testkit::reference_spec;
@@ -88,10 +89,16 @@ const PINS: &[(&str, &str, u32, &str)] = &[
         "0447c4336806571419fd508640edae9a89ae1b4ba97f44f58f4a4357577a3fb7",
     ),
     (
+        "routed",
+        "route",
+        1,
+        "b9e57748a8f446c07f8dc9061da6ad723d843fa4cea9feec5521caf6da5fc6ba",
+    ),
+    (
         "study-table",
         "study-table",
-        2,
-        "ffbbb1b353b967640973637fef30001cc8c038a4138c5a90293ffe565237fa85",
+        3,
+        "cb39cfcf48786c98f04e9bfbe5c015361768ffcc4fab63a50d66bf3dbc5f1472",
     ),
 ];
 
@@ -163,6 +170,24 @@ fn artifact_encodings_are_pinned_to_their_stage_versions() {
     let settled: Verdict<_> = Verdict::Ok(
         settle(&model, &pv.placement, &pv.seat, b, &bench_v.seat(), &short).expect("settles"),
     );
+    let Verdict::Ok(sv) = &settled else {
+        unreachable!()
+    };
+    let brief = RouteSettings {
+        routing_ms: 5.0,
+        ..RouteSettings::default()
+    };
+    let routed: Verdict<_> = Verdict::Ok(
+        route(
+            &model,
+            sv,
+            b,
+            &bench_v,
+            &bench_v.lap_anchors_forward,
+            &brief,
+        )
+        .expect("routes"),
+    );
     let not_run = Verdict::Rejected(match &rejected {
         Verdict::Rejected(r) => r.clone(),
         _ => unreachable!(),
@@ -195,6 +220,7 @@ fn artifact_encodings_are_pinned_to_their_stage_versions() {
     pinned::<seed::SeedStage, _>(&seed_v, &mut got);
     pinned::<pos::PositionStage, _>(&placed, &mut got);
     pinned::<st::SettleStage, _>(&settled, &mut got);
+    pinned::<rt::RouteStage, _>(&routed, &mut got);
     pinned::<table::TableStage, _>(&study, &mut got);
 
     let table_text: String = got

@@ -1,6 +1,6 @@
 //! The pilot (graphs/pilot.toml, 30 designs) settles every placed design or flags it with a
-//! reason, and the slouch gap of every settled design holds within 2 mm (Table A3 PSIS
-//! constraint).
+//! reason, the slouch gap of every settled design holds within 2 mm (Table A3 PSIS
+//! constraint), and every design x lap-anchor variant is routed or rejected with a reason.
 use crate::common::Env;
 
 #[test]
@@ -12,7 +12,23 @@ fn every_pilot_design_settles_or_is_flagged() {
     let out = env.dag(&["show", "study-table"]).output().unwrap();
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let rows = v["table"]["rows"].as_array().expect("rows");
-    assert_eq!(rows.len(), 30);
+    // one row per design and lap-anchor variant
+    assert_eq!(rows.len(), 60);
+    let designs: std::collections::BTreeSet<u64> =
+        rows.iter().map(|r| r["design"].as_u64().unwrap()).collect();
+    assert_eq!(designs.len(), 30);
+    for r in rows {
+        let routed = r["routed"].as_str().unwrap_or("");
+        assert!(
+            routed == "routed"
+                || (routed.starts_with("rejected: ")
+                    && !r["reason"].as_str().unwrap_or("").is_empty())
+                || routed == "not run",
+            "design {} {}: routed {routed:?}",
+            r["design"],
+            r["lap_anchor"]
+        );
+    }
     let mut at_rest = 0;
     for r in rows {
         if r["position"] != "placed" {

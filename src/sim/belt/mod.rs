@@ -605,7 +605,10 @@ impl Belt {
                     let vn = vrel.dot(&n);
                     let fnorm = (kc * depth - cc * vn).max(0.0);
                     let vt = vrel - n * vn;
-                    let other_t = other - n * other.dot(&n);
+                    // what the other forces and the contacts already counted leave to stop
+                    // (a node on two overlapping shapes must not be stopped twice)
+                    let acting = other + total;
+                    let other_t = acting - n * acting.dot(&n);
                     let need = -(vt * (m / dt) + other_t);
                     let cap = ob.friction * fnorm;
                     let ff = if need.norm() <= cap {
