@@ -63,9 +63,11 @@ pub struct RouteSettings {
     pub element_damping_ratio: f64,
     /// Node mass damping across the belt (1/ms): quasi-static relaxation. estimate.
     pub mass_damping_per_ms: f64,
-    /// Fraction of that damping along the belt. estimate: enough to damp the webbing's
-    /// longitudinal oscillation behind the rings, little enough not to hold the retractor's
-    /// 14 N back.
+    /// Fraction of that damping along the belt. estimate, measured on the 30 pilot designs
+    /// x 2 anchors (`examples/route_probe`): 1.0 (isotropic) leaves 3 of 60 variants
+    /// rejected by the energy check and 33 lap belts on the thighs; 0.5 gives 7 rejected,
+    /// 0.2 gives 11 and 28 on the thighs. It holds back the retractor's take-up a little
+    /// (mean 24 mm against 30 mm).
     pub mass_damping_along: f64,
     /// Contact penalty per node on the rigidised occupant and booster (kN/mm). estimate:
     /// 0.2 kN/mm holds a node under the 14 N spool pull wrapped on a 60 mm radius to
@@ -104,10 +106,8 @@ pub struct RouteSettings {
     /// estimate: 0.05 mJ is the whole belt (about 2 m, 0.12 kg) moving at 0.03 mm/ms.
     pub rest_kinetic_energy_mj: f64,
     /// Allowed kinetic energy above the passive bound, as a fraction (the solver's energy
-    /// check). estimate: the check is there to catch a blow-up; the exact flow through the
-    /// rings and the retractor, applied once per step, lets a tightening belt overshoot
-    /// the bound by up to ~8 % over 50 ms on the pilot designs (measured), so 0.25 here,
-    /// against the settling run's 0.05.
+    /// check), as in settling. Measured on the pilot: the 3 of 60 variants this rejects are
+    /// rejected at 0.25 too (a growth, not a tolerance question).
     pub energy_growth_tolerance: f64,
     /// Time step safety factor on the stable estimate.
     pub dt_safety: f64,
@@ -138,7 +138,7 @@ impl Default for RouteSettings {
             mass_scale: 10.0,
             element_damping_ratio: 0.3,
             mass_damping_per_ms: 0.05,
-            mass_damping_along: 0.2,
+            mass_damping_along: 1.0,
             contact_stiffness_kn_per_mm: 0.2,
             contact_damping_ratio: 0.5,
             friction_occupant: 0.3,
@@ -151,7 +151,7 @@ impl Default for RouteSettings {
             occupant_offset_mm: [220.0, 0.0, -300.0],
             stock_slack: 0.02,
             rest_kinetic_energy_mj: 0.05,
-            energy_growth_tolerance: 0.25,
+            energy_growth_tolerance: 0.05,
             dt_safety: 0.8,
             sr1_above_shoulder_mm: 20.0,
             penetration_tolerance_mm: 2.0,
