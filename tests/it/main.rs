@@ -11,6 +11,7 @@ mod booster_settings_and_determinism;
 mod booster_volume_closed_form;
 mod cli_main_job_says_where_results_are_and_what_the_study_came_to;
 mod common;
+mod engine_action_log_larger_than_a_read_chunk_loads_every_frame;
 mod engine_bad_graph_files_get_clear_errors;
 mod engine_blob_put_leaves_an_intact_blob_in_place;
 mod engine_blob_put_replaces_a_socket_in_a_blobs_place;

@@ -195,7 +195,11 @@ impl Window<'_> {
         if pos >= self.base && end <= have {
             return Ok(true);
         }
-        if pos > self.base {
+        if pos < self.base {
+            // Back before the window (naming a damaged frame the scan has moved past).
+            self.buf.clear();
+            self.base = pos;
+        } else if pos > self.base {
             let drop = ((pos - self.base) as usize).min(self.buf.len());
             self.buf.drain(..drop);
             self.base += drop as u64;
