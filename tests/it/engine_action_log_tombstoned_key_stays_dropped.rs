@@ -37,8 +37,11 @@ fn action_log_tombstoned_key_stays_dropped() {
     let dir = tempfile::tempdir().unwrap();
     let (a, b) = (record(1, b"one"), record(2, b"two"));
     let mut log = ActionLog::open(dir.path(), true).unwrap();
+    assert!(log.is_empty());
     log.put(&a, &[Some(b"one")]).unwrap();
     log.put(&b, &[Some(b"two")]).unwrap();
+    assert_eq!(log.len(), 2);
+    assert!(!log.is_empty());
     log.tombstone(&a.key).unwrap();
     assert!(log.get(&a.key).is_none());
     assert_eq!(log.len(), 1);
