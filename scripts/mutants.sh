@@ -4,11 +4,40 @@
 #   scripts/mutants.sh                      # every file below
 #   scripts/mutants.sh src/engine/store/blobs.rs   # just these files
 #   MUTANTS_ARGS="--re Blobs::get --baseline skip" scripts/mutants.sh src/engine/store/blobs.rs
+#   MUTANTS_ARGS="--re counts -- --test it engine" scripts/mutants.sh src/engine/status.rs
 #
 # Runs `cargo mutants` (installed with `cargo install cargo-mutants` if missing) with the
 # release test command the project uses, in place (no copy of the 1 GB target dir), so do
 # not edit the tree while it runs. Results land in mutants.out/ (caught.txt, missed.txt,
-# timeout.txt, unviable.txt). A missed mutant is a test to write.
+# timeout.txt, unviable.txt). A missed mutant is a test to write. Incremental release
+# builds (CARGO_INCREMENTAL=1, the default here) cut a mutant's rebuild from ~90 s to ~20 s.
+#
+# Results (2026-12-15; "new" = caught by a test written for it; equivalent = no observable
+# change, reason given):
+# (most runs used `-C --config=profile.release.package.dag.opt-level=1
+# --cargo-test-arg=--test=it -- engine` to fit a shared 2-core machine; release semantics.)
+#   key.rs, dirty.rs   done earlier (issue 8 item 9)
+#   store/blobs.rs     25: 19 caught (3 new: engine_blob_*), 3 unviable, 3 equivalent:
+#                        durable -> true / false (fsync only); put's NotFound guard -> true
+#                        (any other lstat error also makes the write below fail; errno differs)
+#   store/actions.rs   204 (3 from the fix of Window::fill going back before its window,
+#                        which panicked loading a >4 MB log with damage there): 56 tested: 53 caught (with the
+#                        new engine_action_log_* and engine_gc_says_*), 3 equivalent: fill's
+#                        `base + len` -> `*` and the fix's `pos < base` -> `<=` (more of the
+#                        file is read, same bytes); scan's tail `good_end < file_len` -> `<=`
+#                        (damaged_path at the end of the file is None). 148 not tested yet;
+#                        expected equivalent among them: fill's drop guard `pos > base` (x3)
+#                        and `end - have` -> `+` (the window only grows), `file_len / 384` ->
+#                        `%` (a capacity hint), sync's fsync (x3), the injected short write's
+#                        length `/ 2` -> `% 2` (test-only; cut back either way)
+#   store/atomic.rs    6: not tested yet (sweep's count `+=` x2 is unused: equivalent)
+#   store/lock.rs      4: not tested yet
+#   store/mod.rs       60: 25 tested, 25 caught (5 new: engine_store_io_failure_*,
+#                        engine_store_refusal_names_*, engine_run_sequence_*); 35 not tested
+#   status.rs          38: 24 tested earlier (12 caught, 10 unviable, `||`->`&&` caught by
+#                        engine_status_predicts_*, PAR_MIN `>=`->`<` equivalent: both paths
+#                        give the same plan); the other 14 (counts()) caught, 4 of them only
+#                        by the new engine_status_and_dry_run_count_*
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,6 +55,8 @@ for f in "${files[@]}"; do
     args+=(--file "$f")
 done
 
+# Incremental builds: a mutant relinks in ~20 s instead of rebuilding the crate in ~90 s.
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-1}"
 # --in-place: reuse target/ (a fresh copy rebuilds everything for every run).
 # The timeout catches mutants that make a run loop (a hang is reported as "timeout").
 # -C --release: build and test in release, as `cargo test --release` (the project's test command).
