@@ -21,17 +21,22 @@
 #                        durable -> true / false (fsync only); put's NotFound guard -> true
 #                        (any other lstat error also makes the write below fail; errno differs)
 #   store/actions.rs   204 (3 from the fix of Window::fill going back before its window,
-#                        which panicked loading a >4 MB log with damage there): 56 tested: 53 caught (with the
-#                        new engine_action_log_* and engine_gc_says_*), 3 equivalent: fill's
+#                        which panicked loading a >4 MB log with damage there): 74 tested:
+#                        66 caught (with the new engine_action_log_*, engine_gc_says_*),
+#                        1 unviable, 1 timeout (a scan loop), 5 equivalent: fill's
 #                        `base + len` -> `*` and the fix's `pos < base` -> `<=` (more of the
 #                        file is read, same bytes); scan's tail `good_end < file_len` -> `<=`
-#                        (damaged_path at the end of the file is None). 148 not tested yet;
-#                        expected equivalent among them: fill's drop guard `pos > base` (x3)
-#                        and `end - have` -> `+` (the window only grows), `file_len / 384` ->
-#                        `%` (a capacity hint), sync's fsync (x3), the injected short write's
-#                        length `/ 2` -> `% 2` (test-only; cut back either way)
-#   store/atomic.rs    6: not tested yet (sweep's count `+=` x2 is unused: equivalent)
-#   store/lock.rs      4: not tested yet
+#                        (damaged_path at the end of the file is None); resync's first
+#                        `pos += 1` -> `*=` (the damaged offset is re-checked and fails
+#                        again); `file_len / 384` -> `%` (a capacity hint). 1 missed, no test
+#                        yet: a reader's open treating any error as NotFound (an actions.log
+#                        that is a symlink loop would read as an empty store). 130 not tested
+#                        yet; expected equivalent among them: fill's drop guard `pos > base`
+#                        (x3) and `end - have` -> `+` (the window only grows), sync's fsync
+#                        (x3), the injected short write's length `/ 2` -> `% 2` (test-only)
+#   store/atomic.rs    6: 3 caught (2 new: engine_writer_sweeps_*), 1 unviable, 2 equivalent:
+#                        sweep's count `+=` -> `-=` / `*=` (the count is unused)
+#   store/lock.rs      4: 3 caught, 1 unviable
 #   store/mod.rs       60: 25 tested, 25 caught (5 new: engine_store_io_failure_*,
 #                        engine_store_refusal_names_*, engine_run_sequence_*); 35 not tested
 #   status.rs          38: 24 tested earlier (12 caught, 10 unviable, `||`->`&&` caught by
