@@ -92,7 +92,7 @@ const PINS: &[(&str, &str, u32, &str)] = &[
         "routed",
         "route",
         1,
-        "b9e57748a8f446c07f8dc9061da6ad723d843fa4cea9feec5521caf6da5fc6ba",
+        "4170d43751586e6bebc9002ce04d4cf3a3cfe719484fc9a8bc59083cb5384e0a",
     ),
     (
         "study-table",
