@@ -117,36 +117,39 @@ fn hull(mut p: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
     h
 }
 
-/// Sagittal outlines (XZ) of every contact shape: the hull of its projected surface.
-pub fn sagittal_outlines(
+/// Outlines of every contact shape projected on the plane of global axes `u`, `v`: the
+/// hull of its projected surface.
+fn outlines(
     model: &OccupantModel,
     state: &OccupantState,
+    u: usize,
+    v: usize,
 ) -> Vec<(usize, Vec<[f64; 2]>)> {
     tessellate(model, state)
         .into_iter()
         .map(|m| {
             (
                 m.segment,
-                hull(m.points.iter().map(|p| [p[0], p[2]]).collect()),
+                hull(m.points.iter().map(|p| [p[u], p[v]]).collect()),
             )
         })
         .collect()
 }
 
-/// Each shape's outline in the frontal plane (Y, Z), as the paper's front views.
+/// Sagittal outlines (XZ) of every contact shape.
+pub fn sagittal_outlines(
+    model: &OccupantModel,
+    state: &OccupantState,
+) -> Vec<(usize, Vec<[f64; 2]>)> {
+    outlines(model, state, 0, 2)
+}
+
+/// Frontal outlines (YZ) of every contact shape, as the paper's front views.
 pub fn frontal_outlines(
     model: &OccupantModel,
     state: &OccupantState,
 ) -> Vec<(usize, Vec<[f64; 2]>)> {
-    tessellate(model, state)
-        .into_iter()
-        .map(|m| {
-            (
-                m.segment,
-                hull(m.points.iter().map(|p| [p[1], p[2]]).collect()),
-            )
-        })
-        .collect()
+    outlines(model, state, 1, 2)
 }
 
 /// The Fig. 12 style drawing: occupant outline over booster and bench, the PSIS target gap
