@@ -126,6 +126,42 @@ fn main() {
                             .unwrap();
                         }
                         println!("  dt {:.5} ms limited by {}", c.dt_ms, c.dt_limited_by);
+                        for fr in &c.frames {
+                            let len: f64 = fr
+                                .belt_mm
+                                .windows(2)
+                                .map(|w| {
+                                    let d =
+                                        [w[1][0] - w[0][0], w[1][1] - w[0][1], w[1][2] - w[0][2]];
+                                    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+                                })
+                                .sum();
+                            // deepest node in each segment's shapes
+                            let shapes = model.world_shapes(&fr.poses);
+                            let mut deep = vec![0.0f64; model.segments.len()];
+                            for x in &fr.belt_mm {
+                                let dot = dag::geom::WorldShape::capsule(
+                                    dag::geom::na::v3(*x),
+                                    dag::geom::na::v3(*x),
+                                    1e-3,
+                                );
+                                for (seg, _, sh) in &shapes {
+                                    let g = dag::geom::gap(&dot, sh);
+                                    deep[*seg] = deep[*seg].min(g);
+                                }
+                            }
+                            let worst: Vec<String> = deep
+                                .iter()
+                                .enumerate()
+                                .filter(|(_, d)| **d < -2.0)
+                                .map(|(k, d)| format!("{:?} {d:.0}", model.segments[k].id))
+                                .collect();
+                            println!(
+                                "  frame {:5.1} ms: belt path {len:.1} mm, deepest {}",
+                                fr.time_ms,
+                                worst.join(", ")
+                            );
+                        }
                     }
                 }
                 Err(e) => println!("{i:4} {name} crash failed: {e}"),

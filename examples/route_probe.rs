@@ -60,6 +60,14 @@ fn main() {
                         r.retractor_payout_mm,
                         r.flags
                     );
+                    for l in &s.landmarks {
+                        let x = l.position_mm;
+                        println!("  landmark {:?}: {:.0} {:.0} {:.0}", l.id, x[0], x[1], x[2]);
+                    }
+                    for pt in &r.points {
+                        let x = pt.position_mm;
+                        println!("  point {}: {:.0} {:.0} {:.0}", pt.name, x[0], x[1], x[2]);
+                    }
                     for sp in &r.spans {
                         println!(
                             "  {} -> {}: {:.0} mm, T {:.1} N (max {:.1})",

@@ -195,7 +195,9 @@ pub struct BenchSettings {
     /// FMVSS 213 shoulder belt anchor (D-ring), mm. estimate: coordinates not found
     /// (facts.md); outboard left, above and behind the bench back.
     pub shoulder_anchor_mm: [f64; 3],
-    /// Buckle (SR3) location, mm. estimate: on a stalk from the inboard anchor, beside the hip.
+    /// Buckle (SR3) location with the forward lap anchors, mm: it stands on a rigid stalk
+    /// from the inboard anchor, so with other anchors it moves with the inboard one.
+    /// estimate: beside the hip, outside the widest Table II cushion (#6: 447.9 mm).
     pub buckle_mm: [f64; 3],
     /// Retractor model (paper values; location estimate).
     pub retractor: Retractor,

@@ -42,9 +42,16 @@ pub struct BoosterSettings {
     /// not a Table II parameter (only fore/aft and lateral are); at the 6YO seated shoulder
     /// (~0.6 x 635 mm sitting height = 381 mm).
     pub shoulder_guide_height_mm: f64,
-    /// Lateral half-spacing used for a backless flexible shoulder guide when the spec stores
-    /// 0, mm. estimate: "placed directly over the shoulder" (Appendix B), 6YO half shoulder.
+    /// Guide spacing (as Table II #20) used for a backless flexible shoulder guide when the
+    /// spec stores 0, mm. estimate: "placed directly over the shoulder" (Appendix B): 65 mm
+    /// from the centreline, the 6YO's mid-shoulder.
     pub backless_shoulder_guide_y_mm: f64,
+    /// Seatback width beyond the shoulder guides on each side, mm: a full booster's seatback
+    /// is the guide spacing (paper Methods: "the width of the seatback was determined by the
+    /// distance between the shoulder belt guides") plus a side wing that carries each guide.
+    /// estimate: 80 mm wings give 261-424 mm seatbacks over Table II #20's range, against
+    /// Table II #6's 293-448 mm cushions.
+    pub seatback_wing_mm: f64,
     /// Offset of SR2 (lower shoulder slipring, narrow guides) above SR4 along seatpan z, mm.
     /// estimate: both belts pass the same narrow guide; 10 mm keeps the rings distinct.
     pub sr2_offset_mm: f64,
@@ -87,6 +94,8 @@ pub struct BoosterSettings {
 /// seatback depth (Table II maxima: 405.7, 447.9, 142.8 and 197.0 mm, rounded up).
 const ENVELOPE_CUSHION_MM: [f64; 3] = [410.0, 450.0, 145.0];
 const ENVELOPE_SEATBACK_DEPTH_MM: f64 = 200.0;
+/// Widest shoulder-guide spacing of the sampled space (Table II #20: 264.0 mm, rounded up).
+const ENVELOPE_GUIDE_SPACING_MM: f64 = 265.0;
 /// Cushion patches the profile is meshed in, at most (each may round up by one cell).
 const CUSHION_PATCHES: f64 = 4.0;
 
@@ -106,6 +115,7 @@ impl Default for BoosterSettings {
             cover_youngs_modulus_gpa: 0.002,
             shoulder_guide_height_mm: 380.0,
             backless_shoulder_guide_y_mm: 130.0,
+            seatback_wing_mm: 80.0,
             sr2_offset_mm: 10.0,
             wide_guide_length_mm: 80.0,
             wide_guide_opening_mm: 30.0,
@@ -174,7 +184,9 @@ impl BoosterSettings {
         // The meshed cushion path runs along the top and down the front face (length plus
         // depth), in up to `CUSHION_PATCHES` patches, each rounded to whole cells.
         (along(cl + cd) + CUSHION_PATCHES) * along(cb) * through(cd)
-            + along(self.seatback_height_mm) * along(cb) * through(ENVELOPE_SEATBACK_DEPTH_MM)
+            + along(self.seatback_height_mm)
+                * along(ENVELOPE_GUIDE_SPACING_MM + 2.0 * self.seatback_wing_mm)
+                * through(ENVELOPE_SEATBACK_DEPTH_MM)
     }
 
     /// Refuses unusable values, naming the setting.
@@ -215,6 +227,13 @@ impl BoosterSettings {
                     reason: "must be a finite number > 0".into(),
                 });
             }
+        }
+        if !(self.seatback_wing_mm >= 0.0 && self.seatback_wing_mm.is_finite()) {
+            return Err(SettingsError {
+                field: "seatback_wing_mm",
+                value: self.seatback_wing_mm,
+                reason: "must be a finite number >= 0".into(),
+            });
         }
         if self.min_edge_mm > self.target_edge_mm {
             return Err(SettingsError {

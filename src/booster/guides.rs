@@ -144,11 +144,14 @@ pub fn guides(
     let mut rings = Vec::new();
     // SR1, upper shoulder slipring.
     if spec.shoulder_guide_type != ShoulderGuide::Free {
-        let y = if spec.booster_type == BoosterType::Backless && spec.shoulder_guide_y_mm <= 0.0 {
-            s.backless_shoulder_guide_y_mm
-        } else {
-            spec.shoulder_guide_y_mm
-        };
+        // Table II #20 is the distance between the two guides: this one sits half of it
+        // outboard of the centreline
+        let y = 0.5
+            * if spec.booster_type == BoosterType::Backless && spec.shoulder_guide_y_mm <= 0.0 {
+                s.backless_shoulder_guide_y_mm
+            } else {
+                spec.shoulder_guide_y_mm
+            };
         let at =
             p.seatback_frame
                 .to_global([s.shoulder_guide_height_mm, -y, spec.shoulder_guide_x_mm]);

@@ -210,7 +210,7 @@ pub fn build_profile<B: SeatBlocks + ?Sized>(
         placement_offset_mm: t,
         cushion_width_mm: spec.cushion_breadth_mm,
         seatback_width_mm: if full {
-            2.0 * spec.shoulder_guide_y_mm
+            spec.shoulder_guide_y_mm + 2.0 * s.seatback_wing_mm
         } else {
             0.0
         },

@@ -41,6 +41,9 @@ pub enum BeltFlag {
     /// The lap belt left a wide guide's channel.
     OutOfWideGuide,
     OffShoulder,
+    /// The shoulder belt at mid-sternum height lies behind the chest's mid-depth (along the
+    /// flank or the back): it cannot restrain the torso.
+    BehindTorso,
     OnNeck,
     LapBeltOnAbdomen,
     NotAtRest,
@@ -55,6 +58,7 @@ impl BeltFlag {
             BeltFlag::PenetratesWideGuide => "belt-penetrates-wide-guide",
             BeltFlag::OutOfWideGuide => "belt-out-of-wide-guide",
             BeltFlag::OffShoulder => "shoulder-belt-off-shoulder",
+            BeltFlag::BehindTorso => "shoulder-belt-behind-torso",
             BeltFlag::OnNeck => "shoulder-belt-on-neck",
             BeltFlag::LapBeltOnAbdomen => "lap-belt-on-abdomen",
             BeltFlag::NotAtRest => "belt-not-at-rest",
@@ -175,9 +179,16 @@ pub fn measure(
 
     // shoulder belt: mid-sternum and the neck
     let sternum = lm(LandmarkId::Sternum);
-    let shoulder_belt_midsternum_mm = crossing(&shoulder, 2, sternum.z)
-        .map(|p| -(p.y - sternum.y))
-        .unwrap_or(f64::NAN);
+    let at_sternum = crossing(&shoulder, 2, sternum.z);
+    let shoulder_belt_midsternum_mm = at_sternum.map(|p| -(p.y - sternum.y)).unwrap_or(f64::NAN);
+    // ahead of the chest's mid-depth, along its forward direction (T4 to the sternum)
+    let t4 = lm(LandmarkId::T4);
+    if let (Some(p), Some(fwd)) = (at_sternum, (sternum - t4).try_normalize(1e-9)) {
+        let half_depth = 0.5 * (sternum - t4).norm();
+        if (p - sternum).dot(&fwd) < -half_depth {
+            flags.push(BeltFlag::BehindTorso);
+        }
+    }
     let clav = lm(LandmarkId::MidClavicleL);
     let shapes = model.world_shapes(&settled.poses);
     let seg_shapes = |id: SegmentId| shapes.iter().filter(move |(seg, _, _)| *seg == id.index());

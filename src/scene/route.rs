@@ -8,7 +8,8 @@
 //!
 //! Points along the belt, outboard lap anchor first: SR5, SR4 (non-wide lap guides; a wide
 //! guide is the contact parts WC2, WC1 with the stock lap belt threaded through them), the
-//! buckle SR3 (a slipring on its stalk from the inboard lap anchor, along the pull), SR2
+//! buckle SR3 (a slipring on a rigid stalk from the inboard lap anchor, beside the booster:
+//! on a stalk free to swing along the pull it was drawn under the occupant's thigh), SR2
 //! (narrow guides), SR1 (unless the shoulder guide is free), the D-ring, the retractor.
 //! SR1 of a full booster is the adjustable guide of real high-back boosters: its height
 //! along the seatback is set `sr1_above_shoulder_mm` above the settled outboard
@@ -387,20 +388,18 @@ pub fn route(
             }
         }
     }
-    // the buckle on its stalk from the inboard anchor, at the bench's buckle point at rest
-    let buckle = v3(bench.buckle_mm);
-    points.push(
-        BeltPoint::new(
-            "SR3",
-            PointKind::Slipring {
-                friction: s.friction_buckle,
-            },
-            lap_h,
-            inboard,
-        )
-        .on_strap((buckle - inboard).norm()),
-    );
-    held.push(("strap", Some(inboard)));
+    // the buckle on its rigid stalk from the inboard anchor: where the bench puts it for the
+    // forward anchors, moved with this variant's inboard anchor
+    let buckle = inboard + v3(bench.buckle_mm) - v3(bench.lap_anchors_forward.inboard_mm);
+    points.push(BeltPoint::new(
+        "SR3",
+        PointKind::Slipring {
+            friction: s.friction_buckle,
+        },
+        lap_h,
+        buckle,
+    ));
+    held.push(("bench", None));
     via.push(Vec::new());
     if let Some(r) = ring(GuideName::SR2) {
         let (p, h) = guide_point(r, v3(r.point_mm));
@@ -455,7 +454,7 @@ pub fn route(
     points.push(BeltPoint::new(
         "retractor",
         PointKind::Retractor {
-            spool_force_kn: bench.retractor.force_kn,
+            spool_force_kn: s.tightening_force_kn,
             lock_payout_mm: None,
         },
         ground,
@@ -487,8 +486,100 @@ pub fn route(
         occupant_offset_mm: arr3(&occ_off),
         belt_mm: belt.path().iter().map(arr3).collect(),
     }];
+    // the stock shoulder belt lies in front of the torso (paper Appendix F: the torso is
+    // pushed into the belt from behind): from the buckle to the upper shoulder guide (or
+    // the D-ring), webbing that has the torso, neck or head ahead of it starts beyond their
+    // front, along the chest's forward direction (T4 to the sternum)
+    let landmark = |id| {
+        settled
+            .landmarks
+            .iter()
+            .find(|l| l.id == id)
+            .map(|l| v3(l.position_mm))
+    };
+    let sr3 = belt.points.iter().position(|p| p.name == "SR3");
+    let last_shoulder = belt
+        .points
+        .iter()
+        .position(|p| p.name == "SR1")
+        .or_else(|| belt.points.iter().position(|p| p.name == "d-ring"));
+    let forward = match (
+        landmark(crate::occupant::LandmarkId::T4),
+        landmark(crate::occupant::LandmarkId::Sternum),
+    ) {
+        (Some(t4), Some(st)) => (st - t4).try_normalize(1e-9),
+        _ => None,
+    };
+    if let (Some(a), Some(b), Some(fwd)) = (sr3, last_shoulder, forward) {
+        let torso = |i: usize| {
+            matches!(
+                obstacle_segment[i],
+                Some(
+                    SegmentId::Pelvis
+                        | SegmentId::Abdomen
+                        | SegmentId::UpperTorso
+                        | SegmentId::Neck
+                        | SegmentId::Head
+                )
+            )
+        };
+        belt.sweep_past(
+            &w.bodies,
+            a..b,
+            torso,
+            fwd,
+            clearance,
+            s.torso_depth_reach_mm,
+        );
+    }
     let dir = (-occ_off).try_normalize(1e-9).unwrap_or(V3::z());
-    belt.sweep_out(&w.bodies, dir, clearance, occ_off.norm() + 200.0);
+    // the stock belt taut over what the returning occupant carries (webbing between the
+    // thighs bridges them; webbing threaded through a wide guide's channel stays in it),
+    // swept out of the surfaces and remeshed; then the buckle-side arm returns last (Table
+    // A4 step 8) and pushes the webbing in its way toward the centre and down
+    let arm = |i: usize| {
+        matches!(
+            obstacle_segment[i],
+            Some(SegmentId::UpperArmR | SegmentId::LowerArmR)
+        )
+    };
+    let channels: Vec<Vec<[f64; 3]>> = wide.iter().map(|w| w.2.clone()).collect();
+    let in_a_channel = |x: &V3| channels.iter().any(|c| in_channel(&to_booster(*x), c));
+    let spans = belt.spans.len();
+    let reach = occ_off.norm() + 200.0;
+    // the lap belt over the thighs along the cushion's normal, so it lies where the lap
+    // guides put it fore and aft (the pelvis sweeps it up its front only as far as the
+    // guides' height lets it: a lower guide, a lower belt); the shoulder belt along the
+    // occupant's return
+    let lap_dir = b_rot.transform_vector(&seatpan_z);
+    let first_shoulder = sr3.unwrap_or(0);
+    let seat = |i: usize| {
+        matches!(
+            obstacle_segment[i],
+            Some(SegmentId::ThighL | SegmentId::ThighR)
+        )
+    };
+    belt.drape(
+        &w.bodies,
+        0..first_shoulder,
+        seat,
+        in_a_channel,
+        lap_dir,
+        clearance,
+        reach,
+    );
+    belt.drape(
+        &w.bodies,
+        first_shoulder..spans,
+        |i| !arm(i),
+        in_a_channel,
+        dir,
+        clearance,
+        reach,
+    );
+    belt.sweep_out(&w.bodies, |i| !arm(i), dir, clearance, reach);
+    let arm_return = V3::new(0.0, -1.0, -1.0).normalize();
+    belt.sweep_out(&w.bodies, arm, arm_return, clearance, reach);
     belt.add_slack(s.stock_slack);
     w.add_belt(belt);
 
@@ -504,13 +595,30 @@ pub fn route(
         energy_growth_tolerance: s.energy_growth_tolerance,
         ..IntegrationParameters::default()
     };
-    let run = w.run(&p, |w| {
+    let mut observe = |w: &World| {
+        if frames.last().is_some_and(|f| f.time_ms >= w.time_ms) {
+            return;
+        }
         frames.push(RouteFrame {
             time_ms: w.time_ms,
             occupant_offset_mm: [0.0; 3],
             belt_mm: w.belts[0].path().iter().map(arr3).collect(),
         });
-    })?;
+    };
+    let tighten = w.run(&p, &mut observe)?;
+    // hold: the bench retractor's own pull, the webbing comes to rest where friction
+    // holds it
+    if let Some(PointKind::Retractor { spool_force_kn, .. }) =
+        w.belts[0].points.last_mut().map(|p| &mut p.kind)
+    {
+        *spool_force_kn = bench.retractor.force_kn;
+    }
+    let hold = IntegrationParameters {
+        end_time_ms: s.routing_ms + s.hold_ms,
+        history_interval_ms: s.hold_ms.max(1e-3),
+        ..p.clone()
+    };
+    let run = w.run(&hold, &mut observe)?;
     let residual_ke_mj = w.kinetic_energy_j() * 1e3 / s.mass_scale;
 
     let belt = &mut w.belts[0];
@@ -603,7 +711,7 @@ pub fn route(
         flags,
         residual_ke_mj,
         dt_ms: run.dt_ms,
-        steps: run.steps,
+        steps: tighten.steps + run.steps,
         dt_limited_by: run.stable.limited_by,
         frames,
     })

@@ -92,12 +92,21 @@ pub struct RouteSettings {
     /// Fastest a guide or the buckle on its strap swings toward the webbing's pull (mm/ms).
     /// estimate: a numerical rate, fast against the 100 ms routing, slow against a step.
     pub strap_speed_mm_per_ms: f64,
+    /// Pull of the retractor while the belt is tightened (kN). The paper tightens by moving
+    /// the anchors to their final positions (Table A4 step 6), a prescribed motion, not the
+    /// bench retractor's 14 N. estimate: 0.1 kN slides the webbing over the occupant against
+    /// friction and the relaxation damping within the tightening time.
+    pub tightening_force_kn: f64,
     /// Tightening time (ms): the retractor takes the stock belt's slack up after the sweep.
     /// The paper's routing runs 100 ms (Table A4); estimate: 60 ms. Measured on the pilot,
     /// the webbing is not at rest after it (nor after 120 or 240 ms): the retractor still
     /// reels in at about 0.5 mm/ms, webbing dragged over the occupant out of the span
     /// before the D-ring, so a longer run does not help.
     pub routing_ms: f64,
+    /// Hold after the tightening (ms): the retractor pulls with the bench retractor's force
+    /// (Appendix C: 14 N) and the webbing comes to rest where friction holds it; the rest
+    /// check and the fit are taken at its end. estimate.
+    pub hold_ms: f64,
     /// Occupant start offset (mm, global). Paper Table A4 step 4: 220 mm aft (+X) and
     /// 300 mm down; the webbing is swept out of the surfaces along its reverse, the
     /// direction the occupant returns in (steps 6-7).
@@ -119,6 +128,11 @@ pub struct RouteSettings {
     /// settled outboard mid-clavicle along the seatback (mm). estimate: high-back booster
     /// manuals set the guide at or just above the shoulder.
     pub sr1_above_shoulder_mm: f64,
+    /// How far ahead of the stock shoulder belt the torso is looked for (mm): webbing with
+    /// the torso, neck or head within this distance ahead of it (along the chest's forward
+    /// direction) starts in front of them. estimate: beyond the 6-year-old's chest depth
+    /// (about 170 mm) plus the gap to a seatback behind it.
+    pub torso_depth_reach_mm: f64,
     /// A node deeper than this into the occupant or the wide guide is penetrating (mm).
     pub penetration_tolerance_mm: f64,
     /// Two consecutive free elements folding back by more than this are a twist or fold of
@@ -151,13 +165,16 @@ impl Default for RouteSettings {
             friction_buckle: 0.1,
             friction_guides: 0.1,
             strap_speed_mm_per_ms: 2.0,
+            tightening_force_kn: 0.1,
             routing_ms: 60.0,
+            hold_ms: 20.0,
             occupant_offset_mm: [220.0, 0.0, -300.0],
             stock_slack: 0.02,
             rest_kinetic_energy_mj: 0.05,
             energy_growth_tolerance: 0.05,
             dt_safety: 0.8,
             sr1_above_shoulder_mm: 20.0,
+            torso_depth_reach_mm: 400.0,
             penetration_tolerance_mm: 2.0,
             fold_angle_deg: 120.0,
             neck_clearance_mm: 23.5,
@@ -180,17 +197,20 @@ impl RouteSettings {
                 self.contact_stiffness_kn_per_mm,
             ),
             ("routing_ms", self.routing_ms),
+            ("tightening_force_kn", self.tightening_force_kn),
             ("strap_speed_mm_per_ms", self.strap_speed_mm_per_ms),
             ("rest_kinetic_energy_mj", self.rest_kinetic_energy_mj),
             ("dt_safety", self.dt_safety),
             ("energy_growth_tolerance", self.energy_growth_tolerance),
             ("penetration_tolerance_mm", self.penetration_tolerance_mm),
+            ("torso_depth_reach_mm", self.torso_depth_reach_mm),
             ("fold_angle_deg", self.fold_angle_deg),
         ];
         let non_negative = [
             ("element_damping_ratio", self.element_damping_ratio),
             ("mass_damping_per_ms", self.mass_damping_per_ms),
             ("mass_damping_along", self.mass_damping_along),
+            ("hold_ms", self.hold_ms),
             ("contact_damping_ratio", self.contact_damping_ratio),
             ("friction_occupant", self.friction_occupant),
             ("friction_booster", self.friction_booster),

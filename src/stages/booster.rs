@@ -30,7 +30,7 @@ pub struct BoosterStage;
 
 impl DomainStage for BoosterStage {
     const NAME: &'static str = "booster";
-    const VERSION: u32 = 1;
+    const VERSION: u32 = 2;
     const DESCRIBE: &'static str = "step 2: parametric booster (profile, hex mesh, covers, materials, joint, ISOFIX, guides, checks)";
     const INPUTS: &'static [&'static str] = &["spec", "bench"];
     const OUTPUTS: &'static [&'static str] = &["booster"];

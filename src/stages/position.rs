@@ -30,7 +30,7 @@ pub struct PositionStage;
 
 impl DomainStage for PositionStage {
     const NAME: &'static str = "position";
-    const VERSION: u32 = 2;
+    const VERSION: u32 = 3;
     const DESCRIBE: &'static str =
         "step 3: pick a seed and place the occupant per Appendix D Table A2 without interference";
     const INPUTS: &'static [&'static str] = &["design", "booster", "bench", "occupant", "seeds"];

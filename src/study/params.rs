@@ -50,11 +50,12 @@ impl Posture {
 /// Realised designs obey the Appendix B rules on top of the spec's own validity: the lap
 /// guide angle is 0.0 for slipring guides (fixed, flexible); a full booster's shoulder guide
 /// is fixed; a backless booster's shoulder guide position is 0.0 (not applicable, its
-/// flexible guide sits directly over the shoulder). `shoulder_guide_y_mm` is the lateral
-/// offset of each guide from the centreline (the seatback width is twice it; paper Methods:
-/// "the width of the seatback was determined by the distance between the shoulder belt
-/// guides"), read as an offset, not a spacing: a 100.7 mm spacing would put both guides on
-/// the neck of a 6-year-old.
+/// flexible guide sits directly over the shoulder). `shoulder_guide_y_mm` is the distance
+/// between the two shoulder guides (paper Methods: "the width of the seatback was determined
+/// by the distance between the shoulder belt guides"), so each guide sits half of it from
+/// the centreline: 50-132 mm over Table II #20's range, from the base of the 6-year-old's
+/// neck to the edge of its shoulder, the spread of shoulder-belt fit real boosters give.
+/// (Read as an offset, 101-264 mm, it put 52 of the pilot's 60 belts off the shoulder.)
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Design {
     /// Position of the design in the study sample (0-based).

@@ -57,13 +57,13 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "booster",
         "booster",
-        1,
-        "a211c796f5ff4396366c77144cac5f0f61b9368bb8ee895478978b398c2bacbe",
+        2,
+        "3e86e4bbc8407f70458ab68ce18e07fcfe873c4332907f8c4750bf3a31bbd1a7",
     ),
     (
         "booster",
         "booster",
-        1,
+        2,
         "6541d6fb163ae1acb6eeef0724901af0da9d7cd6d09ad85ca7b69327cdfb105f",
     ),
     (
@@ -81,32 +81,32 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "placement",
         "position",
-        2,
-        "b09f29fe6404a70d5109c4f9c1870b80535b1b28d9d9d301a603ca14fb97b3d9",
+        3,
+        "18b4b8dbfae90024f953d343bcf5e96448a9693ac95208b624ca8bced248bc46",
     ),
     (
         "settled",
         "settle",
-        2,
-        "e531b1b9c1b5305d421e78b6ed9186d6550d39cf3c7dc03f6c50565945d6e057",
+        3,
+        "05ae50e43f5e4918742308f3a5e19f090591db3b4248d83bccd82d0b2b0b9123",
     ),
     (
         "routed",
         "route",
-        2,
-        "9d8b8bd8b37f69a89dcb2bb38c53e93bf11221b04224834096a51cf30b91ee00",
+        3,
+        "2562da0f2ef4cb52280e4d97e2438328bc346a6504d115ac2eb0de0aab686b66",
     ),
     (
         "crashed",
         "crash",
-        1,
-        "89af0c5ce575919d7eac40815cd1826ab9ec5017f83ec1d4a502a3d00fd959f8",
+        2,
+        "39e9652ed92114978395e631168626da92d7c0b328e64f200cbc1493d54cf41c",
     ),
     (
         "metrics",
         "metrics",
-        1,
-        "869de9502c43e03aa3bbb04746b6ced5c95defb3f6b8640d578de68b2ec67025",
+        2,
+        "2d9cc2dabee2bb4f31ada6cc36b11a9cfffad5d1eccf505ef6395eb61d656a80",
     ),
     (
         "pulse",
@@ -117,8 +117,8 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "study-table",
         "study-table",
-        4,
-        "78bbed2d7bf16e0de8110e7f522311c7567bbd606203d6e35c39e86f5a788a85",
+        5,
+        "a4ac328cf33249801d4a58ad32143cfcc3c7a3054ca0f4594eec43a062ac1af7",
     ),
 ];
 

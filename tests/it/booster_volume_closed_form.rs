@@ -37,7 +37,8 @@ fn box_like_design_on_a_level_bench() {
         ..testkit::reference_spec()
     };
     let b = build(&spec, &bench, &s).unwrap();
-    let expect = (80.0 + 300.0) * 60.0 * 400.0 + 80.0 * s.seatback_height_mm * 300.0;
+    let expect = (80.0 + 300.0) * 60.0 * 400.0
+        + 80.0 * s.seatback_height_mm * (150.0 + 2.0 * s.seatback_wing_mm);
     assert!(
         (b.volume_mm3 - expect).abs() < 1e-6 * expect,
         "{} vs {expect}",

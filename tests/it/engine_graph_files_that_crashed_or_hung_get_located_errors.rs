@@ -92,7 +92,7 @@ fn tiny_booster_mesh_edge_is_refused_before_allocating() {
     assert!(
         e.starts_with(
             "dag: error: graph.toml:4: node b: param target_edge_mm: 0.001 is refused: the \
-             largest booster would mesh into about 7.671e16 elements, more than \
+             largest booster would mesh into about 7.446e16 elements, more than \
              max_mesh_elements = 2000000"
         ),
         "{e}"

@@ -9,7 +9,7 @@ use dag::booster::{
 };
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, catalog, position};
 use dag::scene::{
-    LapAnchorChoice, RouteSettings, Routed, SettleSettings, route, seat_geometry, settle,
+    LapAnchorChoice, RouteSettings, Routed, SettleSettings, Settled, route, seat_geometry, settle,
 };
 use dag::testkit;
 
@@ -29,6 +29,15 @@ pub fn spec(lap: LapGuide, shoulder: ShoulderGuide) -> BoosterSpec {
 
 /// Build, place, settle and route `spec` for `anchor` with `settings`.
 pub fn routed(spec: &BoosterSpec, anchor: LapAnchorChoice, settings: &RouteSettings) -> Routed {
+    routed_and_settled(spec, anchor, settings).1
+}
+
+/// As [`routed`], with the settled state it was routed on.
+pub fn routed_and_settled(
+    spec: &BoosterSpec,
+    anchor: LapAnchorChoice,
+    settings: &RouteSettings,
+) -> (Settled, Routed) {
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let booster = build(spec, &bench, &BoosterSettings::default()).unwrap();
     let occ = OccupantSettings::default();
@@ -49,5 +58,6 @@ pub fn routed(spec: &BoosterSpec, anchor: LapAnchorChoice, settings: &RouteSetti
         lap_anchor: anchor,
         ..settings.clone()
     };
-    route(&model, &settled, &booster, &bench, anchors, &s).unwrap()
+    let r = route(&model, &settled, &booster, &bench, anchors, &s).unwrap();
+    (settled, r)
 }

@@ -207,19 +207,21 @@ impl Belt {
         moved
     }
 
-    /// Sweep every node out of the obstacles along `dir` (unit): a node within `clearance`
-    /// of any obstacle moves along `dir` until it is clear of all of them (bisected to
+    /// Sweep every node out of the obstacles `of` selects along `dir` (unit): a node within
+    /// `clearance` of one moves along `dir` until it is clear of all of them (bisected to
     /// 0.05 mm), as if the obstacles had swept in from `-dir` and carried it; then every
     /// span is remeshed stress-free along its new path. The kinematic image of moving an
     /// occupant into a belt; returns how many nodes moved.
-    pub fn sweep_out(&mut self, bodies: &BodySet, dir: V3, clearance: f64, max_mm: f64) -> usize {
-        let placed: Vec<PlacedObstacle> = self.obstacles.iter().map(|o| o.place(bodies)).collect();
-        let blocked = |x: &V3| {
-            placed.iter().any(|po| {
-                po.distance(x, clearance)
-                    .is_some_and(|(d, _)| d < clearance)
-            })
-        };
+    pub fn sweep_out(
+        &mut self,
+        bodies: &BodySet,
+        of: impl Fn(usize) -> bool,
+        dir: V3,
+        clearance: f64,
+        max_mm: f64,
+    ) -> usize {
+        let placed = self.placed(bodies, of);
+        let blocked = |x: &V3| within(&placed, x, clearance);
         let mut moved = 0;
         for s in &mut self.spans {
             for x in &mut s.nodes {
@@ -253,6 +255,114 @@ impl Belt {
         self.clear_obstacles(bodies, clearance);
         self.stress_free();
         moved
+    }
+
+    /// Carry the nodes of spans `spans` past the obstacles `ahead_of` selects, along `dir`
+    /// (unit): a node with one of them on its ray within `max_mm` moves to `clearance` beyond
+    /// the last one's far side, as if the webbing had lain on that side of them from the
+    /// start (which side of a body the webbing passes is topology no relaxation can change).
+    /// Nodes are not remeshed (follow with [`Belt::sweep_out`]); returns how many moved.
+    pub fn sweep_past(
+        &mut self,
+        bodies: &BodySet,
+        spans: std::ops::Range<usize>,
+        ahead_of: impl Fn(usize) -> bool,
+        dir: V3,
+        clearance: f64,
+        max_mm: f64,
+    ) -> usize {
+        let placed = self.placed(bodies, ahead_of);
+        let blocked = |x: &V3| within(&placed, x, clearance);
+        let step = 2.0;
+        let mut moved = 0;
+        for s in &mut self.spans[spans] {
+            for x in &mut s.nodes {
+                let mut last = None;
+                let mut t = 0.0;
+                while t <= max_mm {
+                    if blocked(&(*x + dir * t)) {
+                        last = Some(t);
+                    }
+                    t += step;
+                }
+                if let Some(t) = last {
+                    *x += dir * exit_between(&blocked, x, dir, t, t + step);
+                    moved += 1;
+                }
+            }
+        }
+        moved
+    }
+
+    /// Drape spans `spans` taut over the obstacles `of` selects, along `dir` (unit): each
+    /// node's clearing distance along `dir` (as [`Belt::sweep_out`] finds it, 0 when clear)
+    /// is replaced by the upper concave envelope of those distances over the span's arc
+    /// length, 0 at the span's ends and at nodes `pinned` holds (webbing threaded through a
+    /// channel stays in it), so webbing between two bodies bridges them as a taut belt
+    /// would instead of staying where the sweep did not reach. Nodes are not remeshed
+    /// (follow with [`Belt::sweep_out`]); returns how many moved.
+    #[allow(clippy::too_many_arguments)]
+    pub fn drape(
+        &mut self,
+        bodies: &BodySet,
+        spans: std::ops::Range<usize>,
+        of: impl Fn(usize) -> bool,
+        pinned: impl Fn(&V3) -> bool,
+        dir: V3,
+        clearance: f64,
+        max_mm: f64,
+    ) -> usize {
+        let placed = self.placed(bodies, of);
+        let blocked = |x: &V3| within(&placed, x, clearance);
+        let mut moved = 0;
+        for k in spans {
+            let path = self.span_path(k);
+            let mut s = vec![0.0];
+            for w in path.windows(2) {
+                s.push(s.last().copied().unwrap_or(0.0) + (w[1] - w[0]).norm());
+            }
+            let n = path.len();
+            let pin: Vec<bool> = (0..n)
+                .map(|i| i == 0 || i + 1 == n || pinned(&path[i]))
+                .collect();
+            let h: Vec<f64> = (0..n)
+                .map(|i| {
+                    if pin[i] {
+                        0.0
+                    } else {
+                        sweep_distance(&blocked, &path[i], dir, max_mm).unwrap_or(0.0)
+                    }
+                })
+                .collect();
+            // the envelope of each stretch between pins
+            let mut env = vec![0.0; n];
+            let mut a = 0;
+            for b in 1..n {
+                if pin[b] {
+                    let e = upper_envelope(&s[a..=b], &h[a..=b]);
+                    env[a..=b].copy_from_slice(&e);
+                    a = b;
+                }
+            }
+            for (i, x) in self.spans[k].nodes.iter_mut().enumerate() {
+                let e = env[i + 1];
+                if e > 0.0 {
+                    *x += dir * e;
+                    moved += 1;
+                }
+            }
+        }
+        moved
+    }
+
+    /// The obstacles `of` selects, placed at the bodies' current poses.
+    fn placed(&self, bodies: &BodySet, of: impl Fn(usize) -> bool) -> Vec<PlacedObstacle> {
+        self.obstacles
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| of(*i))
+            .map(|(_, o)| o.place(bodies))
+            .collect()
     }
 
     /// Every element's unstretched length set to its current length.
@@ -746,6 +856,48 @@ impl Belt {
     }
 }
 
+/// True if `x` is within `clearance` of one of the obstacles.
+fn within(placed: &[PlacedObstacle], x: &V3, clearance: f64) -> bool {
+    placed.iter().any(|po| {
+        po.distance(x, clearance)
+            .is_some_and(|(d, _)| d < clearance)
+    })
+}
+
+/// The least concave function over the points `(s[i], h[i])` (`s` increasing), evaluated
+/// at every `s[i]`: the upper hull a string pulled taut over the heights would follow.
+fn upper_envelope(s: &[f64], h: &[f64]) -> Vec<f64> {
+    let mut hull: Vec<usize> = Vec::new();
+    for i in 0..s.len() {
+        while hull.len() >= 2 {
+            let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+            // drop b when it lies on or below the chord a -> i
+            let cross = (s[b] - s[a]) * (h[i] - h[a]) - (h[b] - h[a]) * (s[i] - s[a]);
+            if cross >= 0.0 {
+                hull.pop();
+            } else {
+                break;
+            }
+        }
+        hull.push(i);
+    }
+    let mut out = Vec::with_capacity(s.len());
+    let mut j = 0;
+    for i in 0..s.len() {
+        while j + 1 < hull.len() && s[hull[j + 1]] < s[i] {
+            j += 1;
+        }
+        let (a, b) = (hull[j], hull[(j + 1).min(hull.len() - 1)]);
+        let out_i = if b == a || s[b] <= s[a] {
+            h[a].max(h[i])
+        } else {
+            h[a] + (h[b] - h[a]) * (s[i] - s[a]) / (s[b] - s[a])
+        };
+        out.push(out_i);
+    }
+    out
+}
+
 /// How far (mm) `x` must move along `dir` to be clear (`None`: it is clear already),
 /// stepping 2 mm up to `max_mm`, then bisected to 0.05 mm.
 fn sweep_distance(blocked: &impl Fn(&V3) -> bool, x: &V3, dir: V3, max_mm: f64) -> Option<f64> {
@@ -757,7 +909,13 @@ fn sweep_distance(blocked: &impl Fn(&V3) -> bool, x: &V3, dir: V3, max_mm: f64) 
     while blocked(&(x + dir * hi)) && hi < max_mm {
         hi += step;
     }
-    let mut lo = hi - step;
+    Some(exit_between(blocked, x, dir, hi - step, hi))
+}
+
+/// Where along `dir` from `x` the blocked region ends between `lo` (blocked) and `hi`
+/// (clear), bisected to 0.05 mm; the clear side.
+fn exit_between(blocked: &impl Fn(&V3) -> bool, x: &V3, dir: V3, lo: f64, hi: f64) -> f64 {
+    let (mut lo, mut hi) = (lo, hi);
     while hi - lo > 0.05 {
         let m = 0.5 * (lo + hi);
         if blocked(&(x + dir * m)) {
@@ -766,7 +924,7 @@ fn sweep_distance(blocked: &impl Fn(&V3) -> bool, x: &V3, dir: V3, max_mm: f64) 
             hi = m;
         }
     }
-    Some(hi)
+    hi
 }
 
 /// Physical mass (kg) of node `i` of span `s`: half of each adjacent element's webbing.
@@ -924,6 +1082,22 @@ mod tests {
         let mut p = BeltPoint::new("p", PointKind::Anchor, body, x);
         p.position_mm = x;
         p
+    }
+
+    #[test]
+    fn the_upper_envelope_bridges_two_bumps_with_their_common_tangent() {
+        // two bumps of height 10 at s = 2 and 8 on a span 0..10: the taut string runs
+        // 0 -> 10 over [0, 2], level at 10 between them, then back down to 0
+        let s: Vec<f64> = (0..=10).map(f64::from).collect();
+        let h = [0.0, 4.0, 10.0, 3.0, 0.0, 0.0, 0.0, 2.0, 10.0, 1.0, 0.0];
+        let e = upper_envelope(&s, &h);
+        let want = [0.0, 5.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 5.0, 0.0];
+        for (i, (a, b)) in e.iter().zip(want).enumerate() {
+            assert!((a - b).abs() < 1e-12, "s = {i}: {a} != {b}");
+        }
+        // never below the heights, and exact on a concave profile
+        let h: Vec<f64> = s.iter().map(|x| x * (10.0 - x)).collect();
+        assert_eq!(upper_envelope(&s, &h), h);
     }
 
     #[test]
