@@ -31,6 +31,35 @@ fn main() {
                 continue;
             }
         };
+        if std::env::var("GAPS").is_ok() {
+            // gaps between the trunk's shapes at the settled pose (negative: overlap)
+            let shapes = model.world_shapes(&p.settled.poses);
+            for (a, b) in [
+                (
+                    dag::occupant::SegmentId::Pelvis,
+                    dag::occupant::SegmentId::Abdomen,
+                ),
+                (
+                    dag::occupant::SegmentId::Abdomen,
+                    dag::occupant::SegmentId::UpperTorso,
+                ),
+                (
+                    dag::occupant::SegmentId::Pelvis,
+                    dag::occupant::SegmentId::ThighL,
+                ),
+            ] {
+                for (sa, ka, wa) in shapes.iter().filter(|s| s.0 == a.index()) {
+                    for (sb, kb, wb) in shapes.iter().filter(|s| s.0 == b.index()) {
+                        println!(
+                            "  gap {:?}-{ka} / {:?}-{kb}: {:.1} mm",
+                            model.segments[*sa].id,
+                            model.segments[*sb].id,
+                            dag::geom::gap(wa, wb)
+                        );
+                    }
+                }
+            }
+        }
         let i = p.index;
         for (name, anchors) in [
             ("forward", &bench.lap_anchors_forward),
@@ -156,8 +185,65 @@ fn main() {
                                 .filter(|(_, d)| **d < -2.0)
                                 .map(|(k, d)| format!("{:?} {d:.0}", model.segments[k].id))
                                 .collect();
+                            // path lengths split at the points that stay on the bench
+                            let nearest = |q: [f64; 3]| {
+                                (0..fr.belt_mm.len())
+                                    .min_by(|&a, &b| {
+                                        let d = |k: usize| {
+                                            let x = fr.belt_mm[k];
+                                            (x[0] - q[0]).powi(2)
+                                                + (x[1] - q[1]).powi(2)
+                                                + (x[2] - q[2]).powi(2)
+                                        };
+                                        d(a).total_cmp(&d(b))
+                                    })
+                                    .unwrap()
+                            };
+                            let at = |n: &str| {
+                                r.points.iter().find(|p| p.name == n).map(|p| p.position_mm)
+                            };
+                            let cut: Vec<usize> = ["SR3", "d-ring"]
+                                .iter()
+                                .filter_map(|n| at(n).map(nearest))
+                                .collect();
+                            let seg_len = |a: usize, b: usize| -> f64 {
+                                fr.belt_mm[a..=b]
+                                    .windows(2)
+                                    .map(|w| {
+                                        ((w[1][0] - w[0][0]).powi(2)
+                                            + (w[1][1] - w[0][1]).powi(2)
+                                            + (w[1][2] - w[0][2]).powi(2))
+                                        .sqrt()
+                                    })
+                                    .sum()
+                            };
+                            let parts = if cut.len() == 2 {
+                                format!(
+                                    "lap {:.0} shoulder {:.0} upper {:.0}",
+                                    seg_len(0, cut[0]),
+                                    seg_len(cut[0], cut[1]),
+                                    seg_len(cut[1], fr.belt_mm.len() - 1)
+                                )
+                            } else {
+                                String::new()
+                            };
+                            if std::env::var("LAP").is_ok() && cut.len() == 2 {
+                                // the lap section in the pelvis frame
+                                let pp = &fr.poses[dag::occupant::SegmentId::Pelvis.index()];
+                                let q = dag::geom::na::quat(pp.orientation_wxyz);
+                                let o = dag::geom::na::v3(pp.position_mm);
+                                let pts: Vec<String> = fr.belt_mm[..=cut[0]]
+                                    .iter()
+                                    .map(|x| {
+                                        let l = q
+                                            .inverse_transform_vector(&(dag::geom::na::v3(*x) - o));
+                                        format!("({:.0},{:.0},{:.0})", l.x, l.y, l.z)
+                                    })
+                                    .collect();
+                                println!("  lap in pelvis frame: {}", pts.join(" "));
+                            }
                             println!(
-                                "  frame {:5.1} ms: belt path {len:.1} mm, deepest {}",
+                                "  frame {:5.1} ms: belt path {len:.1} mm ({parts}), deepest {}",
                                 fr.time_ms,
                                 worst.join(", ")
                             );

@@ -20,7 +20,9 @@ pub fn prepare(
     seed: u64,
     only: Option<usize>,
 ) -> (Bench, OccupantModel, Vec<Result<Prepared, String>>) {
-    let bench = build_bench(&BenchSettings::default()).unwrap();
+    // `BENCH` takes TOML overrides of the bench settings (anchors, buckle, retractor)
+    let bs: BenchSettings = toml::from_str(&std::env::var("BENCH").unwrap_or_default()).unwrap();
+    let bench = build_bench(&bs).unwrap();
     let bs = BoosterSettings::default();
     let (_, designs) = sample_designs_with(
         &ParamSpace::default(),

@@ -40,6 +40,8 @@ pub enum BeltFlag {
     PenetratesWideGuide,
     /// The lap belt left a wide guide's channel.
     OutOfWideGuide,
+    /// The shoulder belt at mid-clavicle height lies more than half its width outboard of
+    /// the outboard shoulder joint: its inner edge is off the shoulder.
     OffShoulder,
     /// The shoulder belt at mid-sternum height lies behind the chest's mid-depth (along the
     /// flank or the back): it cannot restrain the torso.
@@ -204,11 +206,13 @@ pub fn measure(
     if shoulder_belt_to_neck_mm < s.neck_clearance_mm {
         flags.push(BeltFlag::OnNeck);
     }
+    // off the shoulder: the centreline outboard of the outboard shoulder joint (the
+    // glenohumeral centre, under the acromion), less half the webbing: the webbing's inner
+    // edge no longer on the shoulder. (The chest ellipsoid's edge, which this used to be,
+    // lies 40 mm inside the shoulder and flagged 42 of the pilot's 60 belts.)
     if let Some(p) = at_clavicle {
-        let torso_min_y = seg_shapes(SegmentId::UpperTorso)
-            .map(|(_, _, sh)| sh.aabb().0[1])
-            .fold(f64::INFINITY, f64::min);
-        if p.y < torso_min_y + 0.5 * s.webbing_width_mm {
+        let joint_y = settled.poses[SegmentId::UpperArmL.index()].position_mm[1];
+        if p.y < joint_y - 0.5 * s.webbing_width_mm {
             flags.push(BeltFlag::OffShoulder);
         }
     }

@@ -606,13 +606,15 @@ pub fn route(
         });
     };
     let tighten = w.run(&p, &mut observe)?;
-    // hold: the bench retractor's own pull, the webbing comes to rest where friction
+    // hold: the bench retractor's own pull, the webbing relaxed to rest where friction
     // holds it
     if let Some(PointKind::Retractor { spool_force_kn, .. }) =
         w.belts[0].points.last_mut().map(|p| &mut p.kind)
     {
         *spool_force_kn = bench.retractor.force_kn;
     }
+    w.belts[0].params.mass_damping_per_ms = s.hold_damping_per_ms;
+    w.belts[0].params.mass_damping_along = 1.0;
     let hold = IntegrationParameters {
         end_time_ms: s.routing_ms + s.hold_ms,
         history_interval_ms: s.hold_ms.max(1e-3),

@@ -98,15 +98,22 @@ pub struct RouteSettings {
     /// friction and the relaxation damping within the tightening time.
     pub tightening_force_kn: f64,
     /// Tightening time (ms): the retractor takes the stock belt's slack up after the sweep.
-    /// The paper's routing runs 100 ms (Table A4); estimate: 60 ms. Measured on the pilot,
-    /// the webbing is not at rest after it (nor after 120 or 240 ms): the retractor still
-    /// reels in at about 0.5 mm/ms, webbing dragged over the occupant out of the span
-    /// before the D-ring, so a longer run does not help.
+    /// The paper's routing runs 100 ms (Table A4); estimate: 60 ms, then the hold. Measured
+    /// on the pilot (`examples/route_probe`), the path still moves at the end: with 40 ms
+    /// instead of 60 the fit measures differ by a median 6 mm (up to 53 mm), with 30 ms by
+    /// 8 mm (up to 55 mm).
     pub routing_ms: f64,
     /// Hold after the tightening (ms): the retractor pulls with the bench retractor's force
     /// (Appendix C: 14 N) and the webbing comes to rest where friction holds it; the rest
     /// check and the fit are taken at its end. estimate.
     pub hold_ms: f64,
+    /// Node mass damping during the hold (1/ms), along and across the webbing: the
+    /// dynamic relaxation that brings the webbing to rest where friction holds it under
+    /// the 14 N pull (damping forces vanish at rest, so the state is a static one).
+    /// estimate, measured on the pilot (`examples/route_probe`): after a 20 ms hold the
+    /// webbing's median kinetic energy is 16.7 mJ at 0.05 /ms (the tightening's value, none
+    /// of 60 at rest), 0.041 mJ at 0.5 (45 of 60 at rest), 0.003 mJ at 2.0 (60 of 60).
+    pub hold_damping_per_ms: f64,
     /// Occupant start offset (mm, global). Paper Table A4 step 4: 220 mm aft (+X) and
     /// 300 mm down; the webbing is swept out of the surfaces along its reverse, the
     /// direction the occupant returns in (steps 6-7).
@@ -168,6 +175,7 @@ impl Default for RouteSettings {
             tightening_force_kn: 0.1,
             routing_ms: 60.0,
             hold_ms: 20.0,
+            hold_damping_per_ms: 2.0,
             occupant_offset_mm: [220.0, 0.0, -300.0],
             stock_slack: 0.02,
             rest_kinetic_energy_mj: 0.05,
@@ -211,6 +219,7 @@ impl RouteSettings {
             ("mass_damping_per_ms", self.mass_damping_per_ms),
             ("mass_damping_along", self.mass_damping_along),
             ("hold_ms", self.hold_ms),
+            ("hold_damping_per_ms", self.hold_damping_per_ms),
             ("contact_damping_ratio", self.contact_damping_ratio),
             ("friction_occupant", self.friction_occupant),
             ("friction_booster", self.friction_booster),

@@ -93,20 +93,20 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "routed",
         "route",
-        3,
-        "2562da0f2ef4cb52280e4d97e2438328bc346a6504d115ac2eb0de0aab686b66",
+        4,
+        "e15d9f99e94c55d32a7ae580a9569903cfa8fb5c757afe4dd02d269b6f31f63b",
     ),
     (
         "crashed",
         "crash",
-        2,
-        "39e9652ed92114978395e631168626da92d7c0b328e64f200cbc1493d54cf41c",
+        3,
+        "41313a1e598ebbe5c6e32d680d35854aec978f4a7bede30b7514dce356cd3301",
     ),
     (
         "metrics",
         "metrics",
-        2,
-        "2d9cc2dabee2bb4f31ada6cc36b11a9cfffad5d1eccf505ef6395eb61d656a80",
+        3,
+        "dfec3f489e74de53cfe6af9d3b15defc5d89edd8d7c795405da03bed5f029c96",
     ),
     (
         "pulse",

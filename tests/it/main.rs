@@ -9,6 +9,7 @@ mod booster_guides_follow_table_a6;
 mod booster_mesh_element_count_is_exact_and_bounded;
 mod booster_mesh_validity;
 mod booster_settings_and_determinism;
+mod booster_shoulder_guide_sits_half_the_guide_spacing_out;
 mod booster_volume_closed_form;
 mod cli_main_job_says_where_results_are_and_what_the_study_came_to;
 mod common;
