@@ -34,7 +34,7 @@ use serde::{Deserialize, Serialize};
 use super::crash_settings::CrashSettings;
 use super::occupant_bodies::{OccupantBodies, add_segments};
 use super::route::{
-    ROUTING_SEGMENTS, Routed, RoutedPoint, cushion_top_obstacles, seatback_obstacles,
+    ROUTING_SEGMENTS, Routed, RoutedPoint, belt_shapes, cushion_top_obstacles, seatback_obstacles,
     shape_obstacle, wide_guide_walls,
 };
 use super::settle::{Settled, seat_world};
@@ -199,10 +199,9 @@ pub fn crash_scene(
     // the segments routing wraps the belt on (not the outboard arm, whose shapes the routed
     // shoulder belt may cross, nor the lower legs)
     for id in ROUTING_SEGMENTS {
-        for k in 0..model.segments[id.index()].shapes.len() {
+        for (k, shape) in belt_shapes(model, id, s.crease_fill).iter().enumerate() {
             // the segment's own body, whose reference frame is the segment frame
             let body = occupant.segment_body[id.index()].0;
-            let shape = &model.segments[id.index()].shapes[k];
             let name = format!("{id:?}-{k}").to_lowercase();
             let mut o = shape_obstacle(name, body, shape, s.friction_occupant);
             if id == SegmentId::UpperTorso {

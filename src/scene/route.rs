@@ -165,6 +165,37 @@ pub(super) fn shape_obstacle(
     }
 }
 
+/// The shapes webbing meets on segment `id`: its contact shapes and, on the abdomen, two
+/// ellipsoids closing the creases where its ellipsoid only touches the pelvis's below and
+/// the chest's above (a node-based belt slid through those slits in the crash, over the
+/// pelvis and off the occupant). Each sits at one end of the abdomen's ellipsoid along its
+/// z axis, its semi-axes the abdomen's times `fill`: webbing pressing them loads the
+/// abdomen (a submarining lap belt) or the chest's lower edge, as on a continuous trunk.
+pub(super) fn belt_shapes(
+    model: &OccupantModel,
+    id: SegmentId,
+    fill: [f64; 3],
+) -> Vec<crate::geom::ContactShape> {
+    let mut shapes = model.segments[id.index()].shapes.clone();
+    if id == SegmentId::Abdomen
+        && let Some(a) = shapes.first().cloned()
+        && let ShapeKind::Ellipsoid { semi_axes_mm } = a.kind
+    {
+        let axis = quat(a.orientation_wxyz).transform_vector(&V3::z()) * semi_axes_mm[2];
+        for sign in [-1.0, 1.0] {
+            let c = v3(a.centre_mm) + axis * sign;
+            shapes.push(crate::geom::ContactShape {
+                centre_mm: arr3(&c),
+                kind: ShapeKind::Ellipsoid {
+                    semi_axes_mm: [0, 1, 2].map(|k| semi_axes_mm[k] * fill[k]),
+                },
+                ..a.clone()
+            });
+        }
+    }
+    shapes
+}
+
 /// The booster's cushion top as thin polygon obstacles on `body` (booster built frame):
 /// thin, as the guides' rings sit at the cushion's edges at or under its top surface, and
 /// webbing leaving a ring must not be thrown out of the foam.
@@ -288,7 +319,7 @@ pub fn route(
             v3(pose.position_mm),
             quat(pose.orientation_wxyz),
         ));
-        for (k, shape) in model.segments[id.index()].shapes.iter().enumerate() {
+        for (k, shape) in belt_shapes(model, id, s.crease_fill).iter().enumerate() {
             obstacle_segment.push(Some(id));
             obstacles.push(shape_obstacle(
                 format!("{id:?}-{k}").to_lowercase(),

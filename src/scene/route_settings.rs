@@ -140,6 +140,14 @@ pub struct RouteSettings {
     /// direction) starts in front of them. estimate: beyond the 6-year-old's chest depth
     /// (about 170 mm) plus the gap to a seatback behind it.
     pub torso_depth_reach_mm: f64,
+    /// The ellipsoids closing the abdomen's creases with the pelvis and the chest, as
+    /// fractions of the abdomen's semi-axes (x, y, z; `route::belt_shapes`). estimate: 0.85,
+    /// 0.9 and 0.6 overlap the pelvis and the chest by 30 mm at the centreline and stay
+    /// inside the trunk's outline in front; measured on pilot design 13 (forward), the crash
+    /// without them ends with head / knee / H-point excursions of 1098 / 1408 / 932 mm (the
+    /// lap belt slid over the pelvis between it and the abdomen), with them (and the bench
+    /// foam's densification) 389 / 661 / 187 mm.
+    pub crease_fill: [f64; 3],
     /// A node deeper than this into the occupant or the wide guide is penetrating (mm).
     pub penetration_tolerance_mm: f64,
     /// Two consecutive free elements folding back by more than this are a twist or fold of
@@ -183,6 +191,7 @@ impl Default for RouteSettings {
             dt_safety: 0.8,
             sr1_above_shoulder_mm: 20.0,
             torso_depth_reach_mm: 400.0,
+            crease_fill: [0.85, 0.9, 0.6],
             penetration_tolerance_mm: 2.0,
             fold_angle_deg: 120.0,
             neck_clearance_mm: 23.5,
@@ -230,6 +239,11 @@ impl RouteSettings {
             ("neck_clearance_mm", self.neck_clearance_mm),
         ];
         super::number_checks::check_numbers(&positive, &non_negative)?;
+        for (k, f) in self.crease_fill.iter().enumerate() {
+            if !(*f > 0.0 && *f <= 1.0) {
+                return Err((format!("crease_fill[{k}]"), *f, "must be in (0, 1]"));
+            }
+        }
         if self.dt_safety > 1.0 {
             return Err(("dt_safety".into(), self.dt_safety, "must be <= 1"));
         }

@@ -45,14 +45,14 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "bench",
         "bench",
-        1,
-        "39e307c58fec977b8514bc6086beb524e760a8237fa6f056d73283f866bbe54b",
+        2,
+        "b71749c4f7da74281176e9a9be9d5dd4a7c57823b8cffedc13e5ee0805558018",
     ),
     (
         "bench-seat",
         "bench-seat",
-        2,
-        "9e21db79c73ab9185d46d3713f3222a1152ac8fad470f230659cd8f8035eec5a",
+        3,
+        "26cea34f9ada7fb6e3f07aecea85ce3df54ae126e757387eb9b7eac617322236",
     ),
     (
         "booster",
@@ -93,20 +93,20 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "routed",
         "route",
-        4,
-        "e15d9f99e94c55d32a7ae580a9569903cfa8fb5c757afe4dd02d269b6f31f63b",
+        5,
+        "6b04dba034b83e0fc42e4826558acbf1f2951d2e09f195912be5ec3be79f8a33",
     ),
     (
         "crashed",
         "crash",
-        3,
-        "41313a1e598ebbe5c6e32d680d35854aec978f4a7bede30b7514dce356cd3301",
+        4,
+        "dd02cf8a63c967425d43df6b20289d49a63c3d66a5da24327321ab90c266c2ef",
     ),
     (
         "metrics",
         "metrics",
-        3,
-        "dfec3f489e74de53cfe6af9d3b15defc5d89edd8d7c795405da03bed5f029c96",
+        4,
+        "2cd53c1a822cf7c06db8e2f525e614b0e00fa4c75cfb1d2bc35947045e149e71",
     ),
     (
         "pulse",
