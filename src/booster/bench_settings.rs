@@ -38,7 +38,8 @@ impl Default for FoamLaw {
             // estimate: seat foam with a plateau around 5-7 kPa and densification above 60%
             // strain (shape of Fig. A9's force-displacement, values not in the text),
             // bottoming out past 90 % (the seat pan under it): a belted crash pushed the
-            // booster 98 mm through the 100 mm cushion when the curve ended at 150 kPa.
+            // booster 98 mm through the 100 mm cushion when the curve ended at 150 kPa, and
+            // in 10 of the pilot's 60 runs when it ended at 2 MPa at 97 %.
             // stress in GPa (1 kPa = 1e-6 GPa).
             loading_curve: vec![
                 [0.0, 0.0],
@@ -52,6 +53,7 @@ impl Default for FoamLaw {
                 [0.90, 150.0e-6],
                 [0.95, 600.0e-6],
                 [0.97, 2000.0e-6],
+                [0.975, 20000.0e-6],
             ],
             // estimate: Fig. A9 shows marked hysteresis; HU 0.2 dissipates most load energy.
             hysteresis_unloading: 0.2,

@@ -20,7 +20,7 @@ pub struct BenchStage;
 
 impl DomainStage for BenchStage {
     const NAME: &'static str = "bench";
-    const VERSION: u32 = 2;
+    const VERSION: u32 = 3;
     const DESCRIBE: &'static str =
         "shared: updated FMVSS 213 bench (geometry, foam law, anchors, retractor)";
     const INPUTS: &'static [&'static str] = &[];
@@ -65,7 +65,7 @@ pub struct BenchSeatStage;
 
 impl DomainStage for BenchSeatStage {
     const NAME: &'static str = "bench-seat";
-    const VERSION: u32 = 3;
+    const VERSION: u32 = 4;
     const DESCRIBE: &'static str =
         "shared: the bench's foam blocks and law (what settling rests on)";
     const INPUTS: &'static [&'static str] = &["bench"];

@@ -45,14 +45,14 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "bench",
         "bench",
-        2,
-        "b71749c4f7da74281176e9a9be9d5dd4a7c57823b8cffedc13e5ee0805558018",
+        3,
+        "a5c2c7a99f689fe77ad1a7a312c4b253a770fb3dcd4feac04474e41ea844e78d",
     ),
     (
         "bench-seat",
         "bench-seat",
-        3,
-        "26cea34f9ada7fb6e3f07aecea85ce3df54ae126e757387eb9b7eac617322236",
+        4,
+        "dc995f946b5cf0ede74c4f05422bdabf6734fef282244cbc1e77f70243cbd877",
     ),
     (
         "booster",
