@@ -57,8 +57,11 @@ pub struct CrashSettings {
     pub friction_buckle: f64,
     pub friction_guides: f64,
     /// Depth behind the bench back and the booster seatback within which webbing is pushed
-    /// back in front of them (mm). estimate: about the bench back foam's thickness, so a belt
-    /// drawn toward the D-ring cannot pass behind the occupant's back.
+    /// back in front of them (mm), so a belt drawn toward the D-ring cannot pass behind the
+    /// occupant's back. estimate: 5 mm. At 60 mm (the bench foam's thickness) the slab held
+    /// the webbing beside a shoulder guide that Table II #19 puts up to 71 mm behind the
+    /// seatback's front, and preloaded the shoulder belt to 8.7 kN before the pulse (pilot
+    /// design 13).
     pub seatback_depth_mm: f64,
     /// Fastest a guide or the buckle on its strap swings toward the webbing's pull (mm/ms).
     /// estimate: fast against the occupant's forward motion (a few mm/ms).
@@ -133,7 +136,7 @@ impl Default for CrashSettings {
             friction_d_ring: 0.15,
             friction_buckle: 0.1,
             friction_guides: 0.1,
-            seatback_depth_mm: 60.0,
+            seatback_depth_mm: 5.0,
             strap_speed_mm_per_ms: 10.0,
             tighten_ms: 30.0,
             tighten_pull_kn: 0.06,

@@ -99,14 +99,14 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        4,
-        "dd02cf8a63c967425d43df6b20289d49a63c3d66a5da24327321ab90c266c2ef",
+        5,
+        "b5fa8443e6cd52f72793c25ee6714da32e61883eb0187d0be8abfcc955fad6a9",
     ),
     (
         "metrics",
         "metrics",
-        4,
-        "2cd53c1a822cf7c06db8e2f525e614b0e00fa4c75cfb1d2bc35947045e149e71",
+        5,
+        "0f91ec4aba20ab32124f2030c819a5ba8b37f8527e463b2ea504cae29ebebbc0",
     ),
     (
         "pulse",
