@@ -156,15 +156,15 @@ fn main() {
                         }
                         println!("  dt {:.5} ms limited by {}", c.dt_ms, c.dt_limited_by);
                         for fr in &c.frames {
-                            let len: f64 = fr
-                                .belt_mm
-                                .windows(2)
-                                .map(|w| {
-                                    let d =
-                                        [w[1][0] - w[0][0], w[1][1] - w[0][1], w[1][2] - w[0][2]];
-                                    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
-                                })
-                                .sum();
+                            let seg_len = |a: usize, b: usize| -> f64 {
+                                fr.belt_mm[a..=b]
+                                    .windows(2)
+                                    .map(|w| {
+                                        (dag::geom::na::v3(w[1]) - dag::geom::na::v3(w[0])).norm()
+                                    })
+                                    .sum()
+                            };
+                            let len = seg_len(0, fr.belt_mm.len() - 1);
                             // deepest node in each segment's shapes
                             let shapes = model.world_shapes(&fr.poses);
                             let mut deep = vec![0.0f64; model.segments.len()];
@@ -206,17 +206,6 @@ fn main() {
                                 .iter()
                                 .filter_map(|n| at(n).map(nearest))
                                 .collect();
-                            let seg_len = |a: usize, b: usize| -> f64 {
-                                fr.belt_mm[a..=b]
-                                    .windows(2)
-                                    .map(|w| {
-                                        ((w[1][0] - w[0][0]).powi(2)
-                                            + (w[1][1] - w[0][1]).powi(2)
-                                            + (w[1][2] - w[0][2]).powi(2))
-                                        .sqrt()
-                                    })
-                                    .sum()
-                            };
                             let parts = if cut.len() == 2 {
                                 format!(
                                     "lap {:.0} shoulder {:.0} upper {:.0}",

@@ -96,14 +96,7 @@ pub fn measure(
     wide: &[usize],
     s: &RouteSettings,
 ) -> (BeltFit, Vec<BeltFlag>) {
-    let lm = |id: LandmarkId| {
-        settled
-            .landmarks
-            .iter()
-            .find(|l| l.id == id)
-            .map(|l| v3(l.position_mm))
-            .unwrap_or_default()
-    };
+    let lm = |id: LandmarkId| settled.landmark(id).unwrap_or_default();
     let buckle = points.iter().position(|p| p.name == "SR3").unwrap_or(1);
     let dring = points
         .iter()

@@ -199,7 +199,10 @@ pub fn crash_scene(
     // the segments routing wraps the belt on (not the outboard arm, whose shapes the routed
     // shoulder belt may cross, nor the lower legs)
     for id in ROUTING_SEGMENTS {
-        for (k, shape) in belt_shapes(model, id, s.crease_fill).iter().enumerate() {
+        for (k, shape) in belt_shapes(model, id, routed.crease_fill)
+            .iter()
+            .enumerate()
+        {
             // the segment's own body, whose reference frame is the segment frame
             let body = occupant.segment_body[id.index()].0;
             let name = format!("{id:?}-{k}").to_lowercase();
@@ -248,15 +251,14 @@ pub fn crash_scene(
     for rp in &routed.points {
         let at = v3(rp.position_mm);
         let kind = point_kind(rp, bench, s)?;
-        let on_booster = rp.held_by == "booster" || (rp.held_by == "strap" && rp.name != "SR3");
+        let on_booster = matches!(rp.held_by.as_str(), "booster" | "strap");
         let (body, local) = if on_booster {
             (sw.booster, to_booster(at))
         } else {
             (ground, at)
         };
         points.push(BeltPoint::new(rp.name.clone(), kind, body, local));
-        // a strap's base: the buckle stalk's on the bench (world), a guide's on the booster
-        // (its built frame)
+        // a strap's base: a guide's, on the booster (its built frame)
         straps.push(match (rp.base_mm, rp.strap_mm) {
             (Some(b), Some(l)) if rp.held_by == "strap" => Some((v3(b), l)),
             _ => None,

@@ -46,9 +46,6 @@ pub struct CrashSettings {
     pub contact_stiffness_kn_per_mm: f64,
     /// Contact damping, fraction of critical. estimate, as routing.
     pub contact_damping_ratio: f64,
-    /// The abdomen's crease fillers for the webbing, fractions of its semi-axes. estimate,
-    /// as routing (`RouteSettings::crease_fill`, which documents the measurement).
-    pub crease_fill: [f64; 3],
     /// Friction webbing on the occupant, booster, buckle, D-ring and guides. estimate, as
     /// routing (facts.md: 0.2-0.4 on the occupant in common models; rings 0.1-0.3).
     pub friction_occupant: f64,
@@ -130,7 +127,6 @@ impl Default for CrashSettings {
             element_damping_ratio: 0.1,
             contact_stiffness_kn_per_mm: 0.5,
             contact_damping_ratio: 0.5,
-            crease_fill: [0.85, 0.9, 0.6],
             friction_occupant: 0.3,
             friction_booster: 0.3,
             friction_d_ring: 0.15,
@@ -204,11 +200,6 @@ impl CrashSettings {
             ),
         ];
         super::number_checks::check_numbers(&positive, &non_negative)?;
-        for (k, f) in self.crease_fill.iter().enumerate() {
-            if !(*f > 0.0 && *f <= 1.0) {
-                return Err((format!("crease_fill[{k}]"), *f, "must be in (0, 1]"));
-            }
-        }
         if self.dt_safety > 1.0 {
             return Err(("dt_safety".into(), self.dt_safety, "must be <= 1"));
         }

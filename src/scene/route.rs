@@ -114,6 +114,9 @@ pub struct Routed {
     pub steps: u64,
     pub dt_limited_by: String,
     pub frames: Vec<RouteFrame>,
+    /// The abdomen's crease fillers the webbing met (`RouteSettings::crease_fill`): the
+    /// crash puts the belt back against the same surfaces.
+    pub crease_fill: [f64; 3],
 }
 
 /// Why a routing run could not be done.
@@ -440,10 +443,7 @@ pub fn route(
     }
     // SR1 at the settled shoulder
     let clavicle = settled
-        .landmarks
-        .iter()
-        .find(|l| l.id == crate::occupant::LandmarkId::MidClavicleL)
-        .map(|l| v3(l.position_mm))
+        .landmark(crate::occupant::LandmarkId::MidClavicleL)
         .unwrap_or_default();
     if let Some(r) = ring(GuideName::SR1) {
         let sb = &booster.profile.seatback_frame;
@@ -521,13 +521,6 @@ pub fn route(
     // pushed into the belt from behind): from the buckle to the upper shoulder guide (or
     // the D-ring), webbing that has the torso, neck or head ahead of it starts beyond their
     // front, along the chest's forward direction (T4 to the sternum)
-    let landmark = |id| {
-        settled
-            .landmarks
-            .iter()
-            .find(|l| l.id == id)
-            .map(|l| v3(l.position_mm))
-    };
     let sr3 = belt.points.iter().position(|p| p.name == "SR3");
     let last_shoulder = belt
         .points
@@ -535,8 +528,8 @@ pub fn route(
         .position(|p| p.name == "SR1")
         .or_else(|| belt.points.iter().position(|p| p.name == "d-ring"));
     let forward = match (
-        landmark(crate::occupant::LandmarkId::T4),
-        landmark(crate::occupant::LandmarkId::Sternum),
+        settled.landmark(crate::occupant::LandmarkId::T4),
+        settled.landmark(crate::occupant::LandmarkId::Sternum),
     ) {
         (Some(t4), Some(st)) => (st - t4).try_normalize(1e-9),
         _ => None,
@@ -609,7 +602,9 @@ pub fn route(
         reach,
     );
     belt.sweep_out(&w.bodies, |i| !arm(i), dir, clearance, reach);
-    let arm_return = V3::new(0.0, -1.0, -1.0).normalize();
+    let arm_return = (-v3(s.arm_offset_mm))
+        .try_normalize(1e-9)
+        .unwrap_or(-V3::z());
     belt.sweep_out(&w.bodies, arm, arm_return, clearance, reach);
     belt.add_slack(s.stock_slack);
     w.add_belt(belt);
@@ -747,6 +742,7 @@ pub fn route(
         steps: tighten.steps + run.steps,
         dt_limited_by: run.stable.limited_by,
         frames,
+        crease_fill: s.crease_fill,
     })
 }
 

@@ -114,6 +114,10 @@ pub struct RouteSettings {
     /// webbing's median kinetic energy is 16.7 mJ at 0.05 /ms (the tightening's value, none
     /// of 60 at rest), 0.041 mJ at 0.5 (45 of 60 at rest), 0.003 mJ at 2.0 (60 of 60).
     pub hold_damping_per_ms: f64,
+    /// Buckle-side arm start offset (mm, global). Paper Table A4 step 3: "100 mm left and
+    /// 100 mm upward" of the paper's mirror-image model, our +Y and up; the arm returns
+    /// last (step 8) and sweeps the webbing in its way along the reverse.
+    pub arm_offset_mm: [f64; 3],
     /// Occupant start offset (mm, global). Paper Table A4 step 4: 220 mm aft (+X) and
     /// 300 mm down; the webbing is swept out of the surfaces along its reverse, the
     /// direction the occupant returns in (steps 6-7).
@@ -184,6 +188,7 @@ impl Default for RouteSettings {
             routing_ms: 60.0,
             hold_ms: 20.0,
             hold_damping_per_ms: 2.0,
+            arm_offset_mm: [0.0, 100.0, 100.0],
             occupant_offset_mm: [220.0, 0.0, -300.0],
             stock_slack: 0.02,
             rest_kinetic_energy_mj: 0.05,
@@ -239,6 +244,11 @@ impl RouteSettings {
             ("neck_clearance_mm", self.neck_clearance_mm),
         ];
         super::number_checks::check_numbers(&positive, &non_negative)?;
+        for (k, v) in self.arm_offset_mm.iter().enumerate() {
+            if !v.is_finite() {
+                return Err((format!("arm_offset_mm[{k}]"), *v, "must be finite"));
+            }
+        }
         for (k, f) in self.crease_fill.iter().enumerate() {
             if !(*f > 0.0 && *f <= 1.0) {
                 return Err((format!("crease_fill[{k}]"), *f, "must be in (0, 1]"));

@@ -112,6 +112,16 @@ pub struct Settled {
     pub settings: SettleSettings,
 }
 
+impl Settled {
+    /// A landmark's settled global position (mm), if the model has it.
+    pub fn landmark(&self, id: LandmarkId) -> Option<V3> {
+        self.landmarks
+            .iter()
+            .find(|l| l.id == id)
+            .map(|l| v3(l.position_mm))
+    }
+}
+
 /// Why settling could not run or finish.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SettleError {

@@ -93,8 +93,8 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "routed",
         "route",
-        5,
-        "6b04dba034b83e0fc42e4826558acbf1f2951d2e09f195912be5ec3be79f8a33",
+        6,
+        "ac159f6cc082eefea058dee0b357118d9fab34a4d65a2039e821a56eaaf3d39e",
     ),
     (
         "crashed",

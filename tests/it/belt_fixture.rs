@@ -185,6 +185,7 @@ pub fn routed() -> Routed {
         steps: 1000,
         dt_limited_by: "belt".into(),
         frames: vec![],
+        crease_fill: RouteSettings::default().crease_fill,
     }
 }
 
