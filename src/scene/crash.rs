@@ -58,6 +58,11 @@ pub enum CrashFlag {
     ShoulderBeltOffTorso,
     /// The loaded lap belt lost all contact with the pelvis, thighs and abdomen.
     LapBeltOffPelvis,
+    /// The lap belt never carried `belt_loaded_kn`: it restrained nothing (routed under the
+    /// occupant, say), and the flags that need a loaded belt cannot fire.
+    LapBeltNeverLoaded,
+    /// The shoulder belt never carried `belt_loaded_kn`.
+    ShoulderBeltNeverLoaded,
 }
 
 impl CrashFlag {
@@ -67,6 +72,8 @@ impl CrashFlag {
             CrashFlag::BoosterEjected => "booster-ejected",
             CrashFlag::ShoulderBeltOffTorso => "shoulder-belt-off-torso",
             CrashFlag::LapBeltOffPelvis => "lap-belt-off-pelvis",
+            CrashFlag::LapBeltNeverLoaded => "lap-belt-never-loaded",
+            CrashFlag::ShoulderBeltNeverLoaded => "shoulder-belt-never-loaded",
         }
     }
 }
@@ -497,6 +504,7 @@ pub fn crash(
         history_interval_ms: s.history_interval_ms,
         rest_kinetic_energy_j: 0.0,
         stop_at_rest_after_ms: None,
+        subcycle_belts: s.subcycle_belt,
     };
     // the largest step under the safe one that divides the history interval: the
     // channels are sampled at exactly their stated rate
@@ -718,6 +726,12 @@ pub fn crash(
     }
     if (0..times.len()).any(|k| loaded(&sc.lap_spans, k) && on_pelvis[k] == 0.0) {
         flags.push(CrashFlag::LapBeltOffPelvis);
+    }
+    if !(0..times.len()).any(|k| loaded(&sc.lap_spans, k)) {
+        flags.push(CrashFlag::LapBeltNeverLoaded);
+    }
+    if !(0..times.len()).any(|k| loaded(&sc.shoulder_spans, k)) {
+        flags.push(CrashFlag::ShoulderBeltNeverLoaded);
     }
     let retractor = w.belts[0].points.last().expect("retractor");
     let external = w.gravity_work_j

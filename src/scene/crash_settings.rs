@@ -104,6 +104,10 @@ pub struct CrashSettings {
     pub energy_floor_j: f64,
     /// Time step safety factor on the stable estimate.
     pub dt_safety: f64,
+    /// The belt takes substeps of the bodies' step (`IntegrationParameters::subcycle_belts`):
+    /// its 25 mm elements limit it to about 9 us, the bodies allow about 30 us. estimate of
+    /// the method, not of a number: `false` runs everything at the belt's step.
+    pub subcycle_belt: bool,
     /// The booster counts as ejected when its bight moved more than this (mm). estimate: a
     /// booster that travels farther has left its place on the bench.
     pub booster_ejection_mm: f64,
@@ -145,6 +149,7 @@ impl Default for CrashSettings {
             energy_growth_tolerance: 0.05,
             energy_floor_j: 2.0,
             dt_safety: 0.8,
+            subcycle_belt: true,
             booster_ejection_mm: 250.0,
             belt_loaded_kn: 0.5,
         }

@@ -378,6 +378,7 @@ pub fn settle(
         history_interval_ms: s.history_interval_ms,
         rest_kinetic_energy_j: s.rest_kinetic_energy_mj * 1e-3,
         stop_at_rest_after_ms: None,
+        subcycle_belts: false,
     };
     let bight = V3::new(
         booster.profile.bight_mm[0],

@@ -29,6 +29,12 @@ pub struct IntegrationParameters {
     /// End the run early once the kinetic energy has stayed under `rest_kinetic_energy_j`
     /// for this long (ms); `None` runs to `end_time_ms`.
     pub stop_at_rest_after_ms: Option<f64>,
+    /// Subcycle the belts: each belt takes as many substeps of a step as its own stable step
+    /// needs (`dt_safety` of it), against the bodies' poses carried forward over the step at
+    /// their velocities, and the bodies get its reactions averaged over the substeps (their
+    /// impulse is exact, so momentum still balances). The step is then set by the bodies
+    /// alone: light, stiff webbing no longer drags every rigid contact down to its step.
+    pub subcycle_belts: bool,
 }
 
 impl Default for IntegrationParameters {
@@ -44,6 +50,7 @@ impl Default for IntegrationParameters {
             history_interval_ms: 5.0,
             rest_kinetic_energy_j: 1e-3,
             stop_at_rest_after_ms: None,
+            subcycle_belts: false,
         }
     }
 }

@@ -42,6 +42,14 @@ pub struct RunSummary {
     pub history: Vec<[f64; 2]>,
 }
 
+/// Stable step of a belt (ms): its stiffest node oscillator and its mass damping.
+fn belt_stable_ms(belt: &Belt) -> f64 {
+    let (k, m, c) = belt.stable_oscillator();
+    let d = belt.params.mass_damping_per_ms;
+    let damping = if d > 0.0 { 2.0 / d } else { f64::INFINITY };
+    critical(k, m, c).min(damping)
+}
+
 /// Critical time step of an oscillator `k/m` with damping `c` (ms).
 fn critical(k: f64, m: f64, c: f64) -> f64 {
     if k <= 0.0 || m <= 0.0 || !m.is_finite() {
@@ -91,6 +99,8 @@ pub struct World {
     /// on fixed and prescribed bodies.
     pub last_force_kn: Vec<V3>,
     prepared: bool,
+    /// The bodies carried forward to a belt substep (scratch of [`World::step`]).
+    predicted: BodySet,
 }
 
 impl Default for World {
@@ -118,6 +128,7 @@ impl World {
             initial_kinetic_j: 0.0,
             last_force_kn: Vec::new(),
             prepared: false,
+            predicted: BodySet::default(),
         }
     }
 
@@ -300,13 +311,12 @@ impl World {
                 format!("contact {} on {}", c.name, f.name),
             );
         }
-        for belt in &self.belts {
-            let (k, m, c) = belt.stable_oscillator();
-            consider(critical(k, m, c), format!("belt {} (webbing)", belt.name));
-            let d = belt.params.mass_damping_per_ms;
-            if d > 0.0 {
-                consider(2.0 / d, format!("mass damping of belt {}", belt.name));
-            }
+        // subcycled belts take their own substeps
+        for belt in self.belts.iter().filter(|_| !p.subcycle_belts) {
+            consider(
+                belt_stable_ms(belt),
+                format!("belt {} (webbing)", belt.name),
+            );
         }
         for (_, b) in self.bodies.iter() {
             let d = b.mass_damping_per_ms.max();
@@ -370,10 +380,23 @@ impl World {
                 self.bodies[f.body].apply_force_at(&-force, at);
             }
         }
-        for belt in &mut self.belts {
-            belt.update_points(&self.bodies, dt);
-            belt.flow(&self.bodies);
-            belt.forces(&mut self.bodies, g, dt, t)?;
+        // subcycled belts: (external force, gravity power) averaged over their substeps
+        let mut subcycled: Vec<Option<(V3, f64)>> = Vec::with_capacity(self.belts.len());
+        for bi in 0..self.belts.len() {
+            let n = if p.subcycle_belts {
+                (dt / (p.dt_safety * belt_stable_ms(&self.belts[bi]))).ceil()
+            } else {
+                1.0
+            };
+            if n > 1.0 && n.is_finite() {
+                subcycled.push(Some(self.subcycle_belt(bi, n as usize, dt, p)?));
+            } else {
+                let belt = &mut self.belts[bi];
+                belt.update_points(&self.bodies, dt);
+                belt.flow(&self.bodies);
+                belt.forces(&mut self.bodies, g, dt, t)?;
+                subcycled.push(None);
+            }
         }
         // integrate
         let mut gravity_power = 0.0;
@@ -412,15 +435,72 @@ impl World {
                 }
             }
         }
-        for belt in &mut self.belts {
-            external += belt.external_force_kn;
-            gravity_power += belt.integrate(dt, g);
+        for (belt, sub) in self.belts.iter_mut().zip(subcycled) {
+            match sub {
+                Some((force, power)) => {
+                    external += force;
+                    gravity_power += power;
+                }
+                None => {
+                    external += belt.external_force_kn;
+                    gravity_power += belt.integrate(dt, g);
+                }
+            }
         }
         self.external_impulse += external * dt;
         self.gravity_work_j += gravity_power * dt;
         self.prescribed_work_j += prescribed_power * dt;
         self.time_ms = t + dt;
         self.check(dt, p)
+    }
+
+    /// Belt `bi` through `n` substeps of the step `dt`: at substep `j` the bodies stand
+    /// where their velocities carry them in `j dt / n` (the field at that time), the belt's
+    /// reactions on them are accumulated as their mean over the substeps and added to the
+    /// bodies' forces. Returns the belt's mean external force (kN) and the mean power of the
+    /// field on its nodes (kN mm/ms), both to be multiplied by `dt` like a body's.
+    fn subcycle_belt(
+        &mut self,
+        bi: usize,
+        n: usize,
+        dt: f64,
+        p: &IntegrationParameters,
+    ) -> Result<(V3, f64), SimError> {
+        let h = dt / n as f64;
+        let w = 1.0 / n as f64;
+        if self.predicted.len() != self.bodies.len() {
+            self.predicted = self.bodies.clone();
+        }
+        let mut force = V3::zeros();
+        let mut power = 0.0;
+        for j in 0..n {
+            let tau = j as f64 * h;
+            for ((_, b), q) in self.bodies.iter().zip(self.predicted.iter_mut()) {
+                if q.status != b.status {
+                    q.status = b.status.clone();
+                }
+                q.com_mm = b.com_mm + b.velocity * tau;
+                q.rotation =
+                    UnitQuaternion::from_scaled_axis(b.angular_velocity * tau) * b.rotation;
+                q.velocity = b.velocity;
+                q.angular_velocity = b.angular_velocity;
+                q.force = V3::zeros();
+                q.torque = V3::zeros();
+            }
+            let t = self.time_ms + tau;
+            let g = self.field_mm_ms2(p, t);
+            let belt = &mut self.belts[bi];
+            belt.update_points(&self.predicted, h);
+            belt.flow(&self.predicted);
+            belt.forces(&mut self.predicted, g, h, t)?;
+            force += belt.external_force_kn * w;
+            power += belt.integrate(h, g) * w;
+            for (b, (_, q)) in self.bodies.iter_mut().zip(self.predicted.iter()) {
+                b.force += q.force * w;
+                b.torque += q.torque * w;
+            }
+        }
+        Ok((force, power))
     }
 
     fn check(&self, dt: f64, p: &IntegrationParameters) -> Result<(), SimError> {

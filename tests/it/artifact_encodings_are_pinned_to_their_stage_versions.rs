@@ -99,14 +99,14 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        7,
-        "cdd1570d2e32c83de8cc44cfffe509fdc2a03f88b4d1141959a37b901fb19091",
+        8,
+        "a546290e07a28e4f6e447021aa6124da99ba33f49e7e94b3210adf07c3163a88",
     ),
     (
         "metrics",
         "metrics",
-        9,
-        "3361eb4f9f42cf18f9fc08bb0558eb789f204094da6a502c7c76812563ddbbce",
+        10,
+        "9e92bdead165ae70ab1ea8fb3d45a49ddc1b62081e2c278ca64a00cfd6634c2c",
     ),
     (
         "pulse",

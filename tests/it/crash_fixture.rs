@@ -4,11 +4,12 @@
 #![allow(dead_code)]
 
 use super::route_fixture::routed_and_settled;
+use dag::booster::{Bench, Booster};
 use dag::booster::{BenchSettings, BoosterSettings, BoosterSpec, build, build_bench};
 use dag::crash::Pulse;
 use dag::metrics::{Metrics, MetricsSettings, metrics};
 use dag::occupant::{OccupantModel, OccupantSettings};
-use dag::scene::{CrashSettings, Crashed, LapAnchorChoice, RouteSettings, Routed, crash};
+use dag::scene::{CrashSettings, Crashed, LapAnchorChoice, RouteSettings, Routed, Settled, crash};
 use dag::sim::Curve;
 
 /// One crash run with what it was built from.
@@ -18,6 +19,31 @@ pub struct Run {
     pub metrics: Metrics,
 }
 
+/// What a crash of one routed variant starts from (default bench, booster settings and
+/// occupant).
+pub struct Inputs {
+    pub settled: Settled,
+    pub routed: Routed,
+    pub bench: Bench,
+    pub booster: Booster,
+    pub model: OccupantModel,
+}
+
+/// Settle and route `spec` for `anchor`.
+pub fn inputs(spec: &BoosterSpec, anchor: LapAnchorChoice, rs: &RouteSettings) -> Inputs {
+    let (settled, routed) = routed_and_settled(spec, anchor, rs);
+    let bench = build_bench(&BenchSettings::default()).unwrap();
+    let booster = build(spec, &bench, &BoosterSettings::default()).unwrap();
+    let model = OccupantModel::build(&OccupantSettings::default()).unwrap();
+    Inputs {
+        settled,
+        routed,
+        bench,
+        booster,
+        model,
+    }
+}
+
 /// Route `spec` for `anchor`, crash it with `cs` and compute its metrics.
 pub fn crash_run(
     spec: &BoosterSpec,
@@ -25,10 +51,13 @@ pub fn crash_run(
     rs: &RouteSettings,
     cs: &CrashSettings,
 ) -> Run {
-    let (settled, routed) = routed_and_settled(spec, anchor, rs);
-    let bench = build_bench(&BenchSettings::default()).unwrap();
-    let booster = build(spec, &bench, &BoosterSettings::default()).unwrap();
-    let model = OccupantModel::build(&OccupantSettings::default()).unwrap();
+    let Inputs {
+        settled,
+        routed,
+        bench,
+        booster,
+        model,
+    } = inputs(spec, anchor, rs);
     let pulse = Curve::new(Pulse::nominal_fmvss213().curve_points(cs.duration_ms)).unwrap();
     let crashed = crash(&model, &settled, &routed, &booster, &bench, &pulse, cs).expect("crashes");
     let metrics = metrics(

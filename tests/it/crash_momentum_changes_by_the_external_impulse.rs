@@ -4,22 +4,24 @@
 //! retractor). Every contact, joint, friction and belt force acts between two parts of the
 //! system with its reaction, so nothing else may change it.
 
-use super::route_fixture::{routed_and_settled, spec};
-use dag::booster::{BenchSettings, BoosterSettings, LapGuide, ShoulderGuide, build, build_bench};
+use super::crash_fixture::{Inputs, inputs};
+use super::route_fixture::spec;
+use dag::booster::{LapGuide, ShoulderGuide};
 use dag::crash::Pulse;
 use dag::geom::na::V3;
-use dag::occupant::{OccupantModel, OccupantSettings};
 use dag::scene::{CrashSettings, LapAnchorChoice, RouteSettings, crash_scene};
 use dag::sim::{Curve, IntegrationParameters};
 
 #[test]
 fn crash_momentum_changes_by_the_impulse_of_gravity_the_pulse_and_the_bench() {
     let s = spec(LapGuide::Narrow, ShoulderGuide::Fixed);
-    let (settled, routed) =
-        routed_and_settled(&s, LapAnchorChoice::Forward, &RouteSettings::default());
-    let bench = build_bench(&BenchSettings::default()).unwrap();
-    let booster = build(&s, &bench, &BoosterSettings::default()).unwrap();
-    let model = OccupantModel::build(&OccupantSettings::default()).unwrap();
+    let Inputs {
+        settled,
+        routed,
+        bench,
+        booster,
+        model,
+    } = inputs(&s, LapAnchorChoice::Forward, &RouteSettings::default());
     let cs = CrashSettings::default();
     let pulse = Curve::new(Pulse::nominal_fmvss213().curve_points(cs.duration_ms)).unwrap();
     let mut sc = crash_scene(&model, &settled, &routed, &booster, &bench, &pulse, &cs).unwrap();
@@ -32,6 +34,8 @@ fn crash_momentum_changes_by_the_impulse_of_gravity_the_pulse_and_the_bench() {
         energy_growth_tolerance: cs.energy_growth_tolerance,
         energy_floor_j: cs.energy_floor_j,
         history_interval_ms: 1.0,
+        // as the crash integrates: the belt in substeps of the bodies' step
+        subcycle_belts: cs.subcycle_belt,
         ..IntegrationParameters::default()
     };
     let mut worst: f64 = 0.0;

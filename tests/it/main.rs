@@ -1,6 +1,7 @@
 //! All integration tests in one binary (CI links the crate once); one module per behaviour,
 //! named for what it proves.
 mod artifact_encodings_are_pinned_to_their_stage_versions;
+mod ball_belt_fixture;
 mod belt_fixture;
 mod booster_checks_reject_with_named_check;
 mod booster_deck_accepted_by_dynars;
@@ -14,6 +15,7 @@ mod booster_volume_closed_form;
 mod cli_main_job_says_where_results_are_and_what_the_study_came_to;
 mod common;
 mod crash_fixture;
+mod crash_flags_a_belt_that_never_loads;
 mod crash_lap_belt_above_the_asis_submarines_and_one_at_it_does_not;
 mod crash_momentum_changes_by_the_external_impulse;
 mod crash_pulse_csv_errors_name_the_file_and_line;
@@ -141,6 +143,7 @@ mod sim_nodal_z_damping_damps_rotation_as_its_mass_elements;
 mod sim_pendulum_period_matches_closed_form;
 mod sim_prescribed_wall_doubles_the_speed_of_what_it_hits;
 mod sim_run_stops_once_at_rest_for_the_window;
+mod sim_subcycled_belt_reproduces_the_single_rate_run_and_balances_momentum;
 mod study_1000_sampled_designs_build_and_keep_table_ii_marginals;
 mod study_500_designs_obey_table_ii_and_appendix_b;
 mod study_bad_param_space_names_the_parameter;
