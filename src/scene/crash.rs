@@ -480,6 +480,23 @@ fn tighten(sc: &mut CrashScene, s: &CrashSettings) -> Result<(), CrashError> {
     Ok(())
 }
 
+/// The crash run's integration parameters (the step is chosen from the stable estimate).
+pub fn crash_parameters(settled: &Settled, s: &CrashSettings) -> IntegrationParameters {
+    IntegrationParameters {
+        end_time_ms: s.duration_ms,
+        dt_ms: None,
+        dt_safety: s.dt_safety,
+        gravity_mm_ms2: V3::new(0.0, 0.0, -s.gravity_mm_per_ms2),
+        energy_growth_tolerance: s.energy_growth_tolerance,
+        energy_floor_j: s.energy_floor_j,
+        max_compression_fraction: settled.settings.max_compression_fraction,
+        history_interval_ms: s.history_interval_ms,
+        rest_kinetic_energy_j: 0.0,
+        stop_at_rest_after_ms: None,
+        subcycle_belts: s.subcycle_belt,
+    }
+}
+
 /// Run the crash of one routed variant and record it.
 pub fn crash(
     model: &OccupantModel,
@@ -492,20 +509,7 @@ pub fn crash(
 ) -> Result<Crashed, CrashError> {
     let mut sc = crash_scene(model, settled, routed, booster, bench, pulse_g, s)?;
     tighten(&mut sc, s)?;
-    let ss = &settled.settings;
-    let mut p = IntegrationParameters {
-        end_time_ms: s.duration_ms,
-        dt_ms: None,
-        dt_safety: s.dt_safety,
-        gravity_mm_ms2: V3::new(0.0, 0.0, -s.gravity_mm_per_ms2),
-        energy_growth_tolerance: s.energy_growth_tolerance,
-        energy_floor_j: s.energy_floor_j,
-        max_compression_fraction: ss.max_compression_fraction,
-        history_interval_ms: s.history_interval_ms,
-        rest_kinetic_energy_j: 0.0,
-        stop_at_rest_after_ms: None,
-        subcycle_belts: s.subcycle_belt,
-    };
+    let mut p = crash_parameters(settled, s);
     // the largest step under the safe one that divides the history interval: the
     // channels are sampled at exactly their stated rate
     let stable = sc.world.stable_time_step(&p).stable_ms;

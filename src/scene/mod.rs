@@ -32,7 +32,8 @@ mod settle_settings;
 
 pub use belt_fit::{BeltFit, BeltFlag};
 pub use crash::{
-    Channel, CrashError, CrashFlag, CrashFrame, CrashScene, Crashed, crash, crash_scene,
+    Channel, CrashError, CrashFlag, CrashFrame, CrashScene, Crashed, crash, crash_parameters,
+    crash_scene,
 };
 pub use crash_settings::CrashSettings;
 pub use occupant_bodies::{OCCUPANT_GROUP, OccupantBodies, add_occupant, settle_body_of};

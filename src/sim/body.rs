@@ -101,6 +101,10 @@ pub struct RigidBody {
     /// Accumulated force (kN) and torque about the COM (kN mm), world axes.
     pub(crate) force: V3,
     pub(crate) torque: V3,
+    /// The dissipative share of `force` and `torque` (dampers, friction), for the energy
+    /// account.
+    pub(crate) dissipative_force: V3,
+    pub(crate) dissipative_torque: V3,
 }
 
 impl RigidBody {
@@ -124,6 +128,8 @@ impl RigidBody {
             inv_inertia_local: inv,
             force: V3::zeros(),
             torque: V3::zeros(),
+            dissipative_force: V3::zeros(),
+            dissipative_torque: V3::zeros(),
         }
     }
 
@@ -217,6 +223,12 @@ impl RigidBody {
     pub fn apply_force_at(&mut self, f: &V3, p: &V3) {
         self.force += f;
         self.torque += (p - self.com_mm).cross(f);
+    }
+
+    /// Record that `f` (kN) of a force applied at world point `p` (mm) is dissipative.
+    pub(crate) fn record_dissipative_at(&mut self, f: &V3, p: &V3) {
+        self.dissipative_force += f;
+        self.dissipative_torque += (p - self.com_mm).cross(f);
     }
 
     /// Apply a pure torque (kN mm, world axes).

@@ -46,4 +46,4 @@ pub use joint::{
     AxisLock, DistanceLink, Joint, JointEntry, JointHandle, JointSet, Penalty, RevoluteJoint,
     RotationalSpring, SphericalJoint,
 };
-pub use world::{BodyLoad, RunSummary, TimeStep, World};
+pub use world::{BodyLoad, Energies, RunSummary, TimeStep, World};

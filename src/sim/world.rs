@@ -20,6 +20,44 @@ use super::integration_parameters::IntegrationParameters;
 use super::joint::{Joint, JointSet};
 use crate::geom::na::V3;
 
+/// The world's energy account (J), see [`World::energies`]. Stored energies are what the
+/// springs hold now (joints' penalties and rotational springs; belt webbing and node
+/// contacts); a face contact's is the work its elastic force did on the compression,
+/// hysteresis included. Dissipated energies are integrated from the dampers' and friction's
+/// power. `total - external_work_j` stays constant up to the time integration's error.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Energies {
+    pub kinetic_j: f64,
+    /// Stored in the joints' penalties and rotational springs.
+    pub joints_j: f64,
+    /// Stored in the face contacts (the work their elastic forces did, hysteresis included).
+    pub contacts_j: f64,
+    /// Stored in the belts' stretched webbing and node contacts.
+    pub belts_j: f64,
+    /// Taken by the dissipative forces on the bodies (joint dampers, mass damping, contact
+    /// damping and friction, the belts' reactions).
+    pub dissipated_bodies_j: f64,
+    /// Taken by the dissipative forces on the belt nodes.
+    pub dissipated_belt_nodes_j: f64,
+    /// Taken by the flow through rings and retractors (capstan friction, remeshing).
+    pub dissipated_belt_flow_j: f64,
+    /// Gravity and body loads, prescribed bodies, the retractors.
+    pub external_work_j: f64,
+}
+
+impl Energies {
+    /// Kinetic plus stored plus dissipated (J).
+    pub fn total_j(&self) -> f64 {
+        self.kinetic_j
+            + self.joints_j
+            + self.contacts_j
+            + self.belts_j
+            + self.dissipated_bodies_j
+            + self.dissipated_belt_nodes_j
+            + self.dissipated_belt_flow_j
+    }
+}
+
 /// The stable time step estimate and the element that limits it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimeStep {
@@ -94,6 +132,11 @@ pub struct World {
     /// bodies. The system's linear momentum ([`World::momentum`]) changes by exactly this
     /// when every internal force has its reaction.
     pub external_impulse: V3,
+    /// Energy (J) the dissipative forces on the bodies took so far (joint dampers, mass
+    /// damping, contact damping and friction, the belts' damping and friction reactions),
+    /// integrated over each step at the bodies' mean velocities (what their kinetic energy
+    /// lost to them); the belts keep their nodes' share.
+    pub dissipated_bodies_j: f64,
     initial_kinetic_j: f64,
     /// Force on each body from the rest of the system at the last step (kN): the reaction
     /// on fixed and prescribed bodies.
@@ -125,6 +168,7 @@ impl World {
             gravity_work_j: 0.0,
             prescribed_work_j: 0.0,
             external_impulse: V3::zeros(),
+            dissipated_bodies_j: 0.0,
             initial_kinetic_j: 0.0,
             last_force_kn: Vec::new(),
             prepared: false,
@@ -170,8 +214,11 @@ impl World {
         self.gravity_work_j = 0.0;
         self.prescribed_work_j = 0.0;
         self.external_impulse = V3::zeros();
+        self.dissipated_bodies_j = 0.0;
         for b in &mut self.belts {
             b.retractor_work_j = 0.0;
+            b.dissipated_nodes_j = 0.0;
+            b.dissipated_flow_j = 0.0;
         }
         self.prepared = false;
     }
@@ -336,20 +383,28 @@ impl World {
         for b in self.bodies.iter_mut() {
             b.force = V3::zeros();
             b.torque = V3::zeros();
+            b.dissipative_force = V3::zeros();
+            b.dissipative_torque = V3::zeros();
             if b.is_dynamic() {
                 let m = b.mass.mass_kg;
-                b.force += g * m - b.mass_damping_per_ms.component_mul(&b.velocity) * m;
+                let drag = b.mass_damping_per_ms.component_mul(&b.velocity) * m;
+                let drag_torque = b.mass_damping_torque();
+                b.force += g * m - drag;
                 external += b.force;
-                b.torque += b.mass_damping_torque();
+                b.torque += drag_torque;
+                b.dissipative_force -= drag;
+                b.dissipative_torque += drag_torque;
             }
         }
         for e in self.joints.iter_mut() {
             let w = e.joint.wrenches(&self.bodies);
-            e.last_force_kn = w[0].1;
-            for (h, f, at, tq) in w {
-                let b = &mut self.bodies[h];
-                b.apply_force_at(&f, &at);
-                b.apply_torque(&tq);
+            e.last_force_kn = w[0].force;
+            for x in w {
+                let b = &mut self.bodies[x.body];
+                b.apply_force_at(&x.force, &x.at);
+                b.apply_torque(&x.torque);
+                b.record_dissipative_at(&x.damping_force, &x.at);
+                b.dissipative_torque += x.damping_torque;
             }
         }
         let placed: Vec<_> = self
@@ -375,9 +430,11 @@ impl World {
                 &mut scratch,
                 &mut out,
             )?;
-            for (force, at) in &out {
+            for (force, dissipative, at) in &out {
                 self.bodies[c.body].apply_force_at(force, at);
                 self.bodies[f.body].apply_force_at(&-force, at);
+                self.bodies[c.body].record_dissipative_at(dissipative, at);
+                self.bodies[f.body].record_dissipative_at(&-dissipative, at);
             }
         }
         // subcycled belts: (external force, gravity power) averaged over their substeps
@@ -401,11 +458,13 @@ impl World {
         // integrate
         let mut gravity_power = 0.0;
         let mut prescribed_power = 0.0;
+        let mut dissipated_power = 0.0;
         for (i, b) in self.bodies.iter_mut().enumerate() {
             self.last_force_kn[i] = b.force;
             match &b.status {
                 BodyStatus::Dynamic => {
                     let v_old = b.velocity;
+                    let w_old = b.angular_velocity;
                     b.velocity += b.force * (dt / b.mass.mass_kg);
                     gravity_power += b.mass.mass_kg * g.dot(&(v_old + b.velocity)) * 0.5;
                     if !b.rotation_locked {
@@ -418,6 +477,9 @@ impl World {
                     } else {
                         b.angular_velocity = V3::zeros();
                     }
+                    dissipated_power -= 0.5
+                        * (b.dissipative_force.dot(&(v_old + b.velocity))
+                            + b.dissipative_torque.dot(&(w_old + b.angular_velocity)));
                     b.com_mm += b.velocity * dt;
                 }
                 BodyStatus::Fixed => {
@@ -450,6 +512,7 @@ impl World {
         self.external_impulse += external * dt;
         self.gravity_work_j += gravity_power * dt;
         self.prescribed_work_j += prescribed_power * dt;
+        self.dissipated_bodies_j += dissipated_power * dt;
         self.time_ms = t + dt;
         self.check(dt, p)
     }
@@ -486,6 +549,8 @@ impl World {
                 q.angular_velocity = b.angular_velocity;
                 q.force = V3::zeros();
                 q.torque = V3::zeros();
+                q.dissipative_force = V3::zeros();
+                q.dissipative_torque = V3::zeros();
             }
             let t = self.time_ms + tau;
             let g = self.field_mm_ms2(p, t);
@@ -498,6 +563,8 @@ impl World {
             for (b, (_, q)) in self.bodies.iter_mut().zip(self.predicted.iter()) {
                 b.force += q.force * w;
                 b.torque += q.torque * w;
+                b.dissipative_force += q.dissipative_force * w;
+                b.dissipative_torque += q.dissipative_torque * w;
             }
         }
         Ok((force, power))
@@ -581,6 +648,31 @@ impl World {
             .map(|(_, b)| b.velocity * b.mass.mass_kg)
             .sum();
         bodies + self.belts.iter().map(Belt::momentum).sum::<V3>()
+    }
+
+    /// The energy account now (LS-DYNA's GLSTAT): kinetic, stored in every spring and
+    /// contact, taken by every damper and by friction, and the work done from outside.
+    pub fn energies(&self) -> Energies {
+        Energies {
+            kinetic_j: self.kinetic_energy_j(),
+            joints_j: self
+                .joints
+                .iter()
+                .map(|e| e.joint.energy(&self.bodies))
+                .sum(),
+            contacts_j: self.pairs.iter().map(ContactPair::stored_energy_j).sum(),
+            belts_j: self
+                .belts
+                .iter()
+                .map(|b| b.stored_elastic_energy_j() + b.stored_contact_energy_j(&self.bodies))
+                .sum(),
+            dissipated_bodies_j: self.dissipated_bodies_j,
+            dissipated_belt_nodes_j: self.belts.iter().map(|b| b.dissipated_nodes_j).sum(),
+            dissipated_belt_flow_j: self.belts.iter().map(|b| b.dissipated_flow_j).sum(),
+            external_work_j: self.gravity_work_j
+                + self.prescribed_work_j
+                + self.belts.iter().map(|b| b.retractor_work_j).sum::<f64>(),
+        }
     }
 
     /// Run to `p.end_time_ms`, calling `observe` every history interval (and at the end).

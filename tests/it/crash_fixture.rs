@@ -9,8 +9,12 @@ use dag::booster::{BenchSettings, BoosterSettings, BoosterSpec, build, build_ben
 use dag::crash::Pulse;
 use dag::metrics::{Metrics, MetricsSettings, metrics};
 use dag::occupant::{OccupantModel, OccupantSettings};
-use dag::scene::{CrashSettings, Crashed, LapAnchorChoice, RouteSettings, Routed, Settled, crash};
+use dag::scene::{
+    CrashScene, CrashSettings, Crashed, LapAnchorChoice, RouteSettings, Routed, Settled, crash,
+    crash_parameters, crash_scene,
+};
 use dag::sim::Curve;
+use dag::sim::IntegrationParameters;
 
 /// One crash run with what it was built from.
 pub struct Run {
@@ -42,6 +46,24 @@ pub fn inputs(spec: &BoosterSpec, anchor: LapAnchorChoice, rs: &RouteSettings) -
         booster,
         model,
     }
+}
+
+/// The crash world of the reference booster with narrow lap guides and the fixed shoulder
+/// guide, routed with the forward anchors, under the nominal pulse at the default
+/// settings, before the belt's tightening; with the crash's integration parameters.
+pub fn reference_crash_scene() -> (CrashScene, IntegrationParameters) {
+    let s = super::route_fixture::spec(
+        dag::booster::LapGuide::Narrow,
+        dag::booster::ShoulderGuide::Fixed,
+    );
+    let i = inputs(&s, LapAnchorChoice::Forward, &RouteSettings::default());
+    let cs = CrashSettings::default();
+    let pulse = Curve::new(Pulse::nominal_fmvss213().curve_points(cs.duration_ms)).unwrap();
+    let sc = crash_scene(
+        &i.model, &i.settled, &i.routed, &i.booster, &i.bench, &pulse, &cs,
+    )
+    .unwrap();
+    (sc, crash_parameters(&i.settled, &cs))
 }
 
 /// Route `spec` for `anchor`, crash it with `cs` and compute its metrics.

@@ -4,39 +4,18 @@
 //! retractor). Every contact, joint, friction and belt force acts between two parts of the
 //! system with its reaction, so nothing else may change it.
 
-use super::crash_fixture::{Inputs, inputs};
-use super::route_fixture::spec;
-use dag::booster::{LapGuide, ShoulderGuide};
-use dag::crash::Pulse;
-use dag::geom::na::V3;
-use dag::scene::{CrashSettings, LapAnchorChoice, RouteSettings, crash_scene};
-use dag::sim::{Curve, IntegrationParameters};
+use super::crash_fixture::reference_crash_scene;
+use dag::sim::IntegrationParameters;
 
 #[test]
 fn crash_momentum_changes_by_the_impulse_of_gravity_the_pulse_and_the_bench() {
-    let s = spec(LapGuide::Narrow, ShoulderGuide::Fixed);
-    let Inputs {
-        settled,
-        routed,
-        bench,
-        booster,
-        model,
-    } = inputs(&s, LapAnchorChoice::Forward, &RouteSettings::default());
-    let cs = CrashSettings::default();
-    let pulse = Curve::new(Pulse::nominal_fmvss213().curve_points(cs.duration_ms)).unwrap();
-    let mut sc = crash_scene(&model, &settled, &routed, &booster, &bench, &pulse, &cs).unwrap();
+    let (mut sc, p) = reference_crash_scene();
     let w = &mut sc.world;
     let p0 = w.momentum();
     let p = IntegrationParameters {
         end_time_ms: 100.0,
-        dt_safety: cs.dt_safety,
-        gravity_mm_ms2: V3::new(0.0, 0.0, -cs.gravity_mm_per_ms2),
-        energy_growth_tolerance: cs.energy_growth_tolerance,
-        energy_floor_j: cs.energy_floor_j,
         history_interval_ms: 1.0,
-        // as the crash integrates: the belt in substeps of the bodies' step
-        subcycle_belts: cs.subcycle_belt,
-        ..IntegrationParameters::default()
+        ..p
     };
     let mut worst: f64 = 0.0;
     let mut largest: f64 = 0.0;

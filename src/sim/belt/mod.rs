@@ -32,7 +32,7 @@ use broad::BroadPhase;
 use obstacle::PlacedObstacle;
 
 use crate::geom::na::V3;
-use crate::sim::{BodySet, SimError};
+use crate::sim::{BodySet, RigidBody, SimError};
 
 /// Webbing properties and the numerical settings of a belt.
 #[derive(Debug, Clone, PartialEq)]
@@ -76,6 +76,11 @@ pub struct Span {
     pub tension: Vec<f64>,
     /// Obstacle each node pressed hardest at the last step and its depth (mm).
     pub contact: Vec<Option<(usize, f64)>>,
+    /// Obstacle whose soft zone each node follows: it entered the zone and has stayed in
+    /// contact with that obstacle since, so its law does not jump to the hard penalty when
+    /// the contact normal turns out of the zone's cone (a node 30 mm deep in the chest would
+    /// be thrown out at 15 kN, and the energy of that jump would come from nowhere).
+    pub latched: Vec<Option<usize>>,
 }
 
 impl Span {
@@ -103,7 +108,17 @@ pub struct Belt {
     /// gravity and body loads on their true mass, the mass damping (a drag against the
     /// world frame).
     pub external_force_kn: V3,
+    /// Energy (J) the dissipative forces on the nodes took so far (element damping, node
+    /// contact damping and friction, mass damping), integrated over each step at the nodes'
+    /// mean velocity; their reactions on bodies count with the bodies.
+    pub dissipated_nodes_j: f64,
+    /// Energy (J) the flow through the rings and the retractor took so far: the strain
+    /// energy the massless flow gives up beyond the retractor's work (capstan friction,
+    /// remeshing).
+    pub dissipated_flow_j: f64,
     forces: Vec<Vec<V3>>,
+    /// The dissipative share of `forces` (kN).
+    dissipative: Vec<Vec<V3>>,
     broad: BroadPhase,
 }
 
@@ -167,8 +182,11 @@ impl Belt {
             obstacles,
             retractor_work_j: 0.0,
             external_force_kn: V3::zeros(),
+            dissipated_nodes_j: 0.0,
+            dissipated_flow_j: 0.0,
             zone_depth_mm: vec![0.0; obstacles_len],
             forces,
+            dissipative: Vec::new(),
             broad: BroadPhase::default(),
         };
         b.update_points(bodies, 0.0);
@@ -385,12 +403,24 @@ impl Belt {
         );
         let mut e = 0.0;
         for s in &self.spans {
-            for x in &s.nodes {
-                for po in &placed {
-                    if let Some((d, _)) = po.distance(x, r)
+            for (i, x) in s.nodes.iter().enumerate() {
+                for (oi, (po, ob)) in placed.iter().zip(&self.obstacles).enumerate() {
+                    if let Some((d, n)) = po.distance(x, r)
                         && d < r
                     {
-                        e += 0.5 * k * (r - d) * (r - d);
+                        let depth = r - d;
+                        let was = s.latched.get(i).copied().flatten();
+                        let zone = soft_zone(ob, &bodies[ob.body], &n)
+                            .or(ob.zone.as_ref().filter(|_| was == Some(oi)));
+                        e += match zone {
+                            Some(z) => {
+                                let past = (depth - z.stop_depth_mm).max(0.0);
+                                let node_length = 0.5 * (s.l0[i] + s.l0[i + 1]);
+                                0.5 * z.stiffness_kn_per_mm2 * node_length * depth * depth
+                                    + 0.5 * k * past * past
+                            }
+                            None => 0.5 * k * depth * depth,
+                        };
                     }
                 }
             }
@@ -403,9 +433,17 @@ impl Belt {
     pub fn stored_elastic_energy_j(&self) -> f64 {
         let mut e = 0.0;
         for (k, s) in self.spans.iter().enumerate() {
-            let path = self.span_path(k);
+            let at = |j: usize| -> V3 {
+                if j == 0 {
+                    self.points[k].position_mm
+                } else if j > s.nodes.len() {
+                    self.points[k + 1].position_mm
+                } else {
+                    s.nodes[j - 1]
+                }
+            };
             for (j, l0) in s.l0.iter().enumerate() {
-                let l = (path[j + 1] - path[j]).norm();
+                let l = (at(j + 1) - at(j)).norm();
                 e += self.params.law.energy_per_mm(l / l0 - 1.0) * l0;
             }
         }
@@ -592,6 +630,12 @@ impl Belt {
     /// Flow through every slipring and out of the retractor, then remesh the elements at
     /// the points (a split node placed clear of the obstacles at the bodies' poses).
     pub(crate) fn flow(&mut self, bodies: &BodySet) {
+        let before = self.stored_elastic_energy_j() - self.retractor_work_j;
+        self.flow_and_remesh(bodies);
+        self.dissipated_flow_j += before - (self.stored_elastic_energy_j() - self.retractor_work_j);
+    }
+
+    fn flow_and_remesh(&mut self, bodies: &BodySet) {
         let le = self.params.element_length_mm;
         let l_min = 1e-3 * le;
         let n = self.points.len();
@@ -675,9 +719,14 @@ impl Belt {
         );
         let mut external = V3::zeros();
         let np = self.points.len();
+        self.dissipative.resize_with(np - 1, Vec::new);
+        // dissipative share of the points' pull on their bodies (element damping)
+        let mut point_damping = vec![V3::zeros(); np];
         for k in 0..np - 1 {
             let mut f = std::mem::take(&mut self.forces[k]);
             f.clear();
+            let mut fd = std::mem::take(&mut self.dissipative[k]);
+            fd.clear();
             let mut tension = std::mem::take(&mut self.spans[k].tension);
             tension.clear();
             let s = &self.spans[k];
@@ -701,10 +750,11 @@ impl Belt {
                     Some(t) => v - t * (t.dot(&v) * along),
                     None => v,
                 };
-                let field = gravity * self.mass(s, i)
-                    - across * (self.params.mass_damping_per_ms * self.inertia(s, i));
+                let drag = across * (self.params.mass_damping_per_ms * self.inertia(s, i));
+                let field = gravity * self.mass(s, i) - drag;
                 external += field;
                 f.push(field);
+                fd.push(-drag);
             }
             let pos = |j: usize| -> V3 {
                 if j == 0 {
@@ -733,6 +783,7 @@ impl Belt {
             };
             let (damp_first, damp_last) = (!flows(pa), !flows(pb));
             let (mut fa, mut fb) = (V3::zeros(), V3::zeros());
+            let (mut da, mut db) = (V3::zeros(), V3::zeros());
             for e in 0..s.l0.len() {
                 let d = pos(e + 1) - pos(e);
                 let l = d.norm();
@@ -746,17 +797,23 @@ impl Belt {
                     } else {
                         0.0
                     };
-                    t = (law.tension(strain) + c_el * rate).max(0.0);
+                    let elastic = law.tension(strain);
+                    t = (elastic + c_el * rate).max(0.0);
                     let fe = u * t;
+                    let de = u * (t - elastic);
                     if e == 0 {
                         fa += fe;
+                        da += de;
                     } else {
                         f[e - 1] += fe;
+                        fd[e - 1] += de;
                     }
                     if e + 1 == s.l0.len() {
                         fb -= fe;
+                        db -= de;
                     } else {
                         f[e] -= fe;
+                        fd[e] -= de;
                     }
                 }
                 tension.push(t);
@@ -764,7 +821,10 @@ impl Belt {
             self.spans[k].tension = tension;
             self.points[k].force_kn += fa;
             self.points[k + 1].force_kn += fb;
+            point_damping[k] += da;
+            point_damping[k + 1] += db;
             self.forces[k] = f;
+            self.dissipative[k] = fd;
         }
         // contact
         let p = &self.params;
@@ -773,11 +833,15 @@ impl Belt {
         self.zone_depth_mm.resize(self.obstacles.len(), 0.0);
         for k in 0..np - 1 {
             let mut f = std::mem::take(&mut self.forces[k]);
+            let mut fd = std::mem::take(&mut self.dissipative[k]);
             let mut contact = std::mem::take(&mut self.spans[k].contact);
             contact.clear();
+            let mut latched = std::mem::take(&mut self.spans[k].latched);
             let s = &self.spans[k];
             contact.resize(s.nodes.len(), None);
+            latched.resize(s.nodes.len(), None);
             for i in 0..s.nodes.len() {
+                let was = latched[i].take();
                 let x = s.nodes[i];
                 let m = node_mass(p, s, i) * p.mass_scale;
                 let node_length = 0.5 * (s.l0[i] + s.l0[i + 1]);
@@ -796,24 +860,25 @@ impl Belt {
                     let body = &bodies[ob.body];
                     let vrel = s.velocities[i] - body.point_velocity(&x);
                     let vn = vrel.dot(&n);
-                    let soft = ob.zone.as_ref().filter(|z| {
-                        body.rotation
-                            .inverse_transform_vector(&n)
-                            .dot(&z.axis_local)
-                            >= z.min_cos
-                    });
                     let hard_c = 2.0 * p.contact_damping_ratio * (kc * m).sqrt();
-                    let fnorm = match soft {
+                    let zone =
+                        soft_zone(ob, body, &n).or(ob.zone.as_ref().filter(|_| was == Some(oi)));
+                    if zone.is_some() && latched[i].is_none() {
+                        latched[i] = Some(oi);
+                    }
+                    let (elastic, damping) = match zone {
                         Some(z) => {
                             self.zone_depth_mm[oi] = self.zone_depth_mm[oi].max(depth);
                             let past = (depth - z.stop_depth_mm).max(0.0);
                             let cz = z.damping_kn_ms_per_mm2 * node_length;
-                            z.stiffness_kn_per_mm2 * node_length * depth + kc * past
-                                - (cz + if past > 0.0 { hard_c } else { 0.0 }) * vn
+                            (
+                                z.stiffness_kn_per_mm2 * node_length * depth + kc * past,
+                                cz + if past > 0.0 { hard_c } else { 0.0 },
+                            )
                         }
-                        None => kc * depth - hard_c * vn,
-                    }
-                    .max(0.0);
+                        None => (kc * depth, hard_c),
+                    };
+                    let fnorm = (elastic - damping * vn).max(0.0);
                     let vt = vrel - n * vn;
                     // what the other forces and the contacts already counted leave to stop
                     // (a node on two overlapping shapes must not be stopped twice)
@@ -827,8 +892,12 @@ impl Belt {
                         need * (cap / need.norm())
                     };
                     let fc = n * fnorm + ff;
+                    // beyond the elastic force, the normal force and the friction dissipate
+                    let dc = n * (fnorm - elastic) + ff;
                     total += fc;
+                    fd[i] += dc;
                     bodies[ob.body].apply_force_at(&-fc, &x);
+                    bodies[ob.body].record_dissipative_at(&-dc, &x);
                     if contact[i].is_none_or(|(_, d): (usize, f64)| depth > d) {
                         contact[i] = Some((oi, depth));
                     }
@@ -836,10 +905,13 @@ impl Belt {
                 f[i] += total;
             }
             self.spans[k].contact = contact;
+            self.spans[k].latched = latched;
             self.forces[k] = f;
+            self.dissipative[k] = fd;
         }
-        for pt in &self.points {
+        for (pt, d) in self.points.iter().zip(&point_damping) {
             bodies[pt.body].apply_force_at(&pt.force_kn, &pt.position_mm);
+            bodies[pt.body].record_dissipative_at(d, &pt.position_mm);
         }
         self.external_force_kn = external;
         for s in &self.spans {
@@ -862,17 +934,27 @@ impl Belt {
     pub(crate) fn integrate(&mut self, dt: f64, gravity: V3) -> f64 {
         let p = &self.params;
         let mut power = 0.0;
-        for (s, f) in self.spans.iter_mut().zip(&self.forces) {
+        let mut dissipated = 0.0;
+        for ((s, f), fd) in self
+            .spans
+            .iter_mut()
+            .zip(&self.forces)
+            .zip(&self.dissipative)
+        {
             for (i, fi) in f.iter().enumerate().take(s.nodes.len()) {
                 let m = node_mass(p, s, i);
                 let mi = m * p.mass_scale;
                 let v_old = s.velocities[i];
                 let v = v_old + fi * (dt / mi);
                 power += m * gravity.dot(&(v_old + v)) * 0.5;
+                if let Some(d) = fd.get(i) {
+                    dissipated -= d.dot(&(v_old + v)) * 0.5 * dt;
+                }
                 s.velocities[i] = v;
                 s.nodes[i] += v * dt;
             }
         }
+        self.dissipated_nodes_j += dissipated;
         power
     }
 
@@ -893,6 +975,13 @@ impl Belt {
             self.forces[k] = vec![V3::zeros(); self.spans[k].nodes.len()];
         }
     }
+}
+
+/// The soft zone of obstacle `ob` on `body` that a contact normal `n` (world) falls in.
+fn soft_zone<'a>(ob: &'a Obstacle, body: &RigidBody, n: &V3) -> Option<&'a SoftZone> {
+    ob.zone
+        .as_ref()
+        .filter(|z| body.rotation.inverse_transform_vector(n).dot(&z.axis_local) >= z.min_cos)
 }
 
 /// True if `x` is within `clearance` of one of the obstacles.
@@ -1023,6 +1112,7 @@ fn mesh_polyline(poly: &[V3], le: f64) -> Span {
     Span {
         velocities: vec![V3::zeros(); nodes.len()],
         contact: vec![None; nodes.len()],
+        latched: vec![None; nodes.len()],
         tension: vec![0.0; l0.len()],
         nodes,
         l0,
@@ -1054,6 +1144,7 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
             s.nodes.push(prev + (b.position_mm - prev) * t);
             s.velocities.push(b.velocity);
             s.contact.push(None);
+            s.latched.push(None);
             let l = s.l0[i];
             s.l0[i] = l * t;
             s.l0.push(l * (1.0 - t));
@@ -1062,6 +1153,7 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
             s.nodes.pop();
             s.velocities.pop();
             s.contact.pop();
+            s.latched.pop();
             let l = s.l0.pop().unwrap_or(0.0);
             grow_end(s, true, l);
             s.tension.pop();
@@ -1080,6 +1172,7 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
                 .insert(0, a.position_mm + (next - a.position_mm) * t);
             s.velocities.insert(0, a.velocity);
             s.contact.insert(0, None);
+            s.latched.insert(0, None);
             let l = s.l0[0];
             s.l0[0] = l * (1.0 - t);
             s.l0.insert(0, l * t);
@@ -1088,6 +1181,7 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
             s.nodes.remove(0);
             s.velocities.remove(0);
             s.contact.remove(0);
+            s.latched.remove(0);
             let l = s.l0.remove(0);
             grow_end(s, false, l);
             s.tension.remove(0);

@@ -267,7 +267,8 @@ fn patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<Patch>
     }
 }
 
-/// Forces of one pair; returns (force on the collider body, world point) pieces.
+/// Forces of one pair; returns (force on the collider body, its dissipative share, world
+/// point) pieces.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn pair_forces(
     pair: &mut ContactPair,
@@ -279,7 +280,7 @@ pub(crate) fn pair_forces(
     max_compression: f64,
     time_ms: f64,
     scratch: &mut Vec<Patch>,
-    out: &mut Vec<(V3, V3)>,
+    out: &mut Vec<(V3, V3, V3)>,
 ) -> Result<(), SimError> {
     scratch.clear();
     pair.force_kn = V3::zeros();
@@ -363,6 +364,8 @@ pub(crate) fn pair_forces(
         };
         let fn_ = (fe + c_here * closing).max(0.0);
         let mut force = n * fn_;
+        // beyond the elastic force, the normal force and the friction dissipate
+        let mut dissipative = n * (fn_ - fe);
         // friction: stick spring in the tangent plane, slipping at mu N
         let fr = &f.friction;
         if fr.static_coef > 0.0 && fn_ > 0.0 {
@@ -393,12 +396,13 @@ pub(crate) fn pair_forces(
                 trial
             };
             s.stick_mm = stick;
+            dissipative += ft;
             force += ft;
         }
         pair.force_kn += force;
         pair.normal_kn += fn_;
         pair.active_points += 1;
-        out.push((force, point));
+        out.push((force, dissipative, point));
     }
     for s in pair.points.iter_mut().filter(|s| !s.active) {
         s.lift_off();

@@ -72,8 +72,20 @@ impl JointSet {
     }
 }
 
-/// Forces on the two bodies of a joint: (body, force, world point, extra torque).
-pub(crate) type Wrenches = [(BodyHandle, V3, V3, V3); 2];
+/// What a joint applies to one body: a force at a world point and a torque, and their
+/// dampers' share (for the energy account).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Wrench {
+    pub body: BodyHandle,
+    pub force: V3,
+    pub at: V3,
+    pub torque: V3,
+    pub damping_force: V3,
+    pub damping_torque: V3,
+}
+
+/// Forces on the two bodies of a joint.
+pub(crate) type Wrenches = [Wrench; 2];
 
 /// Joint angle (rotation vector, parent joint-frame axes) and rate of two bodies.
 fn joint_angle(bodies: &BodySet, b1: BodyHandle, b2: BodyHandle, f1: &Q, f2: &Q) -> (Q, V3, V3) {
@@ -85,29 +97,118 @@ fn joint_angle(bodies: &BodySet, b1: BodyHandle, b2: BodyHandle, f1: &Q, f2: &Q)
     (j1, r, w)
 }
 
-#[allow(clippy::too_many_arguments)]
-fn two_body(
-    bodies: &BodySet,
+/// What the translational penalty and the rotational law of a spherical or revolute joint
+/// act between.
+struct TwoBody<'a> {
     b1: BodyHandle,
     b2: BodyHandle,
-    a1: &V3,
-    a2: &V3,
-    f1: &Q,
-    f2: &Q,
-    pen: &Penalty,
-    spring: &RotationalSpring,
-) -> Wrenches {
+    a1: &'a V3,
+    a2: &'a V3,
+    f1: &'a Q,
+    f2: &'a Q,
+    pen: &'a Penalty,
+    spring: std::borrow::Cow<'a, RotationalSpring>,
+}
+
+fn two_body(bodies: &BodySet, j: &TwoBody) -> Wrenches {
+    let TwoBody {
+        b1,
+        b2,
+        a1,
+        a2,
+        f1,
+        f2,
+        pen,
+        ref spring,
+    } = *j;
     let p1 = bodies[b1].world_point(a1);
     let p2 = bodies[b2].world_point(a2);
     let v1 = bodies[b1].point_velocity(&p1);
     let v2 = bodies[b2].point_velocity(&p2);
-    let f = (p2 - p1) * pen.stiffness_kn_per_mm + (v2 - v1) * pen.damping_kn_ms_per_mm;
+    let fd = (v2 - v1) * pen.damping_kn_ms_per_mm;
+    let f = (p2 - p1) * pen.stiffness_kn_per_mm + fd;
     let (j1, r, w) = joint_angle(bodies, b1, b2, f1, f2);
     let t = j1.transform_vector(&spring.torque(&r, &w));
-    [(b1, f, p1, -t), (b2, -f, p2, t)]
+    let td = j1.transform_vector(&spring.damping_torque(&w));
+    [
+        Wrench {
+            body: b1,
+            force: f,
+            at: p1,
+            torque: -t,
+            damping_force: fd,
+            damping_torque: -td,
+        },
+        Wrench {
+            body: b2,
+            force: -f,
+            at: p2,
+            torque: t,
+            damping_force: -fd,
+            damping_torque: td,
+        },
+    ]
+}
+
+/// Elastic energy (J) of a two-body joint (see [`Joint::energy`]).
+fn two_body_energy(bodies: &BodySet, j: &TwoBody) -> f64 {
+    let d = bodies[j.b2].world_point(j.a2) - bodies[j.b1].world_point(j.a1);
+    let (_, r, _) = joint_angle(bodies, j.b1, j.b2, j.f1, j.f2);
+    0.5 * j.pen.stiffness_kn_per_mm * d.norm_squared() + j.spring.energy(&r)
 }
 
 impl Joint {
+    /// The two bodies, anchors, frames and laws of a spherical or revolute joint.
+    fn two_body(&self) -> Option<TwoBody<'_>> {
+        match self {
+            Joint::Spherical(j) => Some(TwoBody {
+                b1: j.body1,
+                b2: j.body2,
+                a1: &j.anchor1_mm,
+                a2: &j.anchor2_mm,
+                f1: &j.frame1,
+                f2: &j.frame2,
+                pen: &j.penalty,
+                spring: std::borrow::Cow::Borrowed(&j.spring),
+            }),
+            Joint::Revolute(j) => Some(TwoBody {
+                b1: j.body1,
+                b2: j.body2,
+                a1: &j.anchor1_mm,
+                a2: &j.anchor2_mm,
+                f1: &j.frame1,
+                f2: &j.frame2,
+                pen: &j.penalty,
+                spring: std::borrow::Cow::Owned(j.spring(j.hinge.neutral_rad)),
+            }),
+            _ => None,
+        }
+    }
+
+    /// Elastic energy stored in the joint now (J): the energy of each spring the forces of
+    /// [`Joint::wrenches`] come from.
+    pub(crate) fn energy(&self, bodies: &BodySet) -> f64 {
+        if let Some(j) = self.two_body() {
+            return two_body_energy(bodies, &j);
+        }
+        match self {
+            Joint::Spherical(_) | Joint::Revolute(_) => unreachable!("two-body joints above"),
+            Joint::AxisLock(l) => {
+                let p = bodies[l.body].world_point(&l.point_mm);
+                l.directions
+                    .iter()
+                    .map(|d| 0.5 * l.stiffness_kn_per_mm * (p - l.anchor_mm).dot(d).powi(2))
+                    .sum()
+            }
+            Joint::Distance(l) => {
+                let p1 = bodies[l.body1].world_point(&l.point1_mm);
+                let p2 = bodies[l.body2].world_point(&l.point2_mm);
+                let x = (p2 - p1).norm() - l.rest_length_mm;
+                0.5 * l.stiffness_kn_per_mm * x * x
+            }
+        }
+    }
+
     /// The joint's initial angle becomes its stress-free angle (spherical and revolute).
     pub fn set_neutral_from(&mut self, bodies: &BodySet) {
         match self {
@@ -124,43 +225,31 @@ impl Joint {
     }
 
     /// Forces and torques the joint applies now.
-    pub(crate) fn wrenches(&self, bodies: &BodySet) -> Vec<(BodyHandle, V3, V3, V3)> {
+    pub(crate) fn wrenches(&self, bodies: &BodySet) -> Vec<Wrench> {
+        if let Some(j) = self.two_body() {
+            return two_body(bodies, &j).to_vec();
+        }
         match self {
-            Joint::Spherical(j) => two_body(
-                bodies,
-                j.body1,
-                j.body2,
-                &j.anchor1_mm,
-                &j.anchor2_mm,
-                &j.frame1,
-                &j.frame2,
-                &j.penalty,
-                &j.spring,
-            )
-            .to_vec(),
-            Joint::Revolute(j) => two_body(
-                bodies,
-                j.body1,
-                j.body2,
-                &j.anchor1_mm,
-                &j.anchor2_mm,
-                &j.frame1,
-                &j.frame2,
-                &j.penalty,
-                &j.spring(j.hinge.neutral_rad),
-            )
-            .to_vec(),
+            Joint::Spherical(_) | Joint::Revolute(_) => unreachable!("two-body joints above"),
             Joint::AxisLock(l) => {
                 let b = &bodies[l.body];
                 let p = b.world_point(&l.point_mm);
                 let v = b.point_velocity(&p);
                 let mut f = V3::zeros();
+                let mut fd = V3::zeros();
                 for d in &l.directions {
-                    f -= d
-                        * (l.stiffness_kn_per_mm * (p - l.anchor_mm).dot(d)
-                            + l.damping_kn_ms_per_mm * v.dot(d));
+                    let damping = l.damping_kn_ms_per_mm * v.dot(d);
+                    f -= d * (l.stiffness_kn_per_mm * (p - l.anchor_mm).dot(d) + damping);
+                    fd -= d * damping;
                 }
-                vec![(l.body, f, p, V3::zeros())]
+                vec![Wrench {
+                    body: l.body,
+                    force: f,
+                    at: p,
+                    torque: V3::zeros(),
+                    damping_force: fd,
+                    damping_torque: V3::zeros(),
+                }]
             }
             Joint::Distance(l) => {
                 let p1 = bodies[l.body1].world_point(&l.point1_mm);
@@ -171,13 +260,17 @@ impl Joint {
                 let rate = (bodies[l.body2].point_velocity(&p2)
                     - bodies[l.body1].point_velocity(&p1))
                 .dot(&e);
-                let f = e
-                    * (l.stiffness_kn_per_mm * (len - l.rest_length_mm)
-                        + l.damping_kn_ms_per_mm * rate);
-                vec![
-                    (l.body1, f, p1, V3::zeros()),
-                    (l.body2, -f, p2, V3::zeros()),
-                ]
+                let fd = e * (l.damping_kn_ms_per_mm * rate);
+                let f = e * (l.stiffness_kn_per_mm * (len - l.rest_length_mm)) + fd;
+                let at = |body, f: V3, fd: V3, p| Wrench {
+                    body,
+                    force: f,
+                    at: p,
+                    torque: V3::zeros(),
+                    damping_force: fd,
+                    damping_torque: V3::zeros(),
+                };
+                vec![at(l.body1, f, fd, p1), at(l.body2, -f, -fd, p2)]
             }
         }
     }

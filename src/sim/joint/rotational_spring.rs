@@ -60,6 +60,36 @@ impl RotationalSpring {
         t
     }
 
+    /// The damping share of [`RotationalSpring::torque`] at rate `w`: `-C_k w_k`.
+    pub fn damping_torque(&self, w: &V3) -> V3 {
+        V3::new(
+            -self.damping[0] * w[0],
+            -self.damping[1] * w[1],
+            -self.damping[2] * w[2],
+        )
+    }
+
+    /// Elastic energy (J) at angle `r`: `sum over k of K_k (r_k - neutral_k)^2 / 2 +
+    /// K_stop,k excess_k^2 / 2`. (The torque is `-K (r - neutral)` in the rotation-vector
+    /// components, not the gradient of this energy in the rotation itself: the two differ at
+    /// second order in the angle, a difference the world's energy balance shows.)
+    pub fn energy(&self, r: &V3) -> f64 {
+        let mut stored = 0.0;
+        for k in 0..3 {
+            let d = r[k] - self.neutral_rad[k];
+            let excess = if r[k] > self.max_rad[k] {
+                r[k] - self.max_rad[k]
+            } else if r[k] < self.min_rad[k] {
+                r[k] - self.min_rad[k]
+            } else {
+                0.0
+            };
+            stored +=
+                0.5 * self.stiffness[k] * d * d + 0.5 * self.stop_stiffness[k] * excess * excess;
+        }
+        stored
+    }
+
     /// Largest rotational stiffness (kN mm/rad) the law can show (stops engaged).
     pub fn max_stiffness(&self) -> f64 {
         (0..3)

@@ -1,0 +1,61 @@
+//! Energy accounting of the whole crash system (LS-DYNA's GLSTAT balance): kinetic energy,
+//! the energy stored in every joint spring, face contact and belt element and node contact,
+//! and what every damper, friction and the flow through the rings took, change together by
+//! the work done from outside (gravity, the sled pulse, the retractor), up to the time
+//! integration's error. A force without its potential (a wrong lever arm, an unpaired
+//! reaction, a contact law that jumps, webbing created by the flow through a ring) shows as
+//! a drift of the balance: before the chest zone kept a node on its law while in contact
+//! (`Span::latched`), nodes turning out of the zone's cone 30 mm deep were thrown out by the
+//! hard penalty and the balance drifted by 149 J, 15 % of the external work.
+//!
+//! Measured on the reference booster (narrow lap guides, fixed shoulder guide, forward
+//! anchors) at the crash's own step: the residual grows to 45 J of 990 J of external work
+//! (4.5 %) by 96 ms and to 99 J (10.0 %) by 120 ms, on the rebound, with the belt
+//! unloading. Some 10 J of it is the belt node contact (its first-order ellipsoid distance
+//! is not exactly a potential's gradient); most of the rest comes with the flow through the
+//! rings and the remeshing as the belt slackens, and shrinks with the belt's step (at 96 ms:
+//! 58 J at 8 us single-rate steps, 37 J at 4 us). The stated tolerance is 12 % of the
+//! external work (a common rule of thumb for explicit crash runs is a total-energy ratio
+//! within about 10 %: an estimate, not a cited standard).
+
+use super::crash_fixture::reference_crash_scene;
+use dag::sim::Energies;
+
+#[test]
+fn crash_energy_balance_closes_against_the_external_work() {
+    let (mut sc, p) = reference_crash_scene();
+    let w = &mut sc.world;
+    // the balance is taken from the end of the first step: the settled contacts enter the
+    // run compressed, and a face contact's stored energy is the work done on it in the run
+    let mut first: Option<Energies> = None;
+    let mut worst = (0.0f64, 0.0);
+    let mut largest: f64 = 0.0;
+    let mut last = None;
+    w.run(&p, |w| {
+        if w.time_ms == 0.0 {
+            return;
+        }
+        let e = w.energies();
+        let e0 = *first.get_or_insert(e);
+        let residual = (e.total_j() - e0.total_j()) - (e.external_work_j - e0.external_work_j);
+        if residual.abs() > worst.0.abs() {
+            worst = (residual, w.time_ms);
+        }
+        largest = largest.max((e.external_work_j - e0.external_work_j).abs());
+        last = Some(e);
+    })
+    .expect("runs");
+    eprintln!("at the end: {last:?}");
+    eprintln!(
+        "worst residual {:+.2} J at {:.1} ms against {largest:.1} J of external work",
+        worst.0, worst.1
+    );
+    // the pulse does about a kilojoule on the occupant and booster in the sled's frame
+    assert!(largest > 800.0, "external work {largest} J");
+    assert!(
+        worst.0.abs() <= 0.12 * largest,
+        "energy residual {:+.2} J at {:.1} ms against {largest:.1} J of external work",
+        worst.0,
+        worst.1
+    );
+}
