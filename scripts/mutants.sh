@@ -12,10 +12,15 @@
 # timeout.txt, unviable.txt). A missed mutant is a test to write. Incremental release
 # builds (CARGO_INCREMENTAL=1, the default here) cut a mutant's rebuild from ~90 s to ~20 s.
 #
-# Results (2026-12-15; "new" = caught by a test written for it; equivalent = no observable
-# change, reason given):
+# Results (2026-12-15, mod.rs 2026-12-16; "new" = caught by a test written for it;
+# equivalent = no observable change, reason given):
 # (most runs used `-C --config=profile.release.package.dag.opt-level=1
-# --cargo-test-arg=--test=it -- engine` to fit a shared 2-core machine; release semantics.)
+# --cargo-test-arg=--test=it -- engine` to fit a shared 2-core machine; release semantics.
+# `-C --test=it` instead also skips building the lib's unit-test binary and benches, but
+# then mutants only the lib's unit tests catch read as missed. MUTANTS_TIMEOUT=90 suits
+# `-- engine` (a clean run takes ~10-60 s). Interrupting a run can leave a libdag rlib that
+# no longer links ("undefined hidden symbol") and fails the next baseline; removing
+# target/release/incremental/dag-* alone did not help, a rebuild of the changed lib did.)
 #   key.rs, dirty.rs   done earlier (issue 8 item 9)
 #   store/blobs.rs     25: 19 caught (3 new: engine_blob_*), 3 unviable, 3 equivalent:
 #                        durable -> true / false (fsync only); put's NotFound guard -> true
@@ -29,16 +34,32 @@
 #                        (damaged_path at the end of the file is None); resync's first
 #                        `pos += 1` -> `*=` (the damaged offset is re-checked and fails
 #                        again); `file_len / 384` -> `%` (a capacity hint). 1 missed, no test
-#                        yet: a reader's open treating any error as NotFound (an actions.log
-#                        that is a symlink loop would read as an empty store). 130 not tested
-#                        yet; expected equivalent among them: fill's drop guard `pos > base`
-#                        (x3) and `end - have` -> `+` (the window only grows), sync's fsync
-#                        (x3), the injected short write's length `/ 2` -> `% 2` (test-only)
+#                        yet: a reader's open treating any error as NotFound (caught since by
+#                        engine_action_log_that_cannot_be_opened_*). 130 not tested yet (the
+#                        2026-12-16 run did not reach them); expected equivalent among them:
+#                        fill's drop guard `pos > base` (x3) and `end - have` -> `+` (the window
+#                        only grows), sync's fsync (x3), the injected short write's length
+#                        `/ 2` -> `% 2` (test-only; the cut-back hides it), CHUNK `<<` -> `>>`
+#                        (reads per frame instead of per 4 MB: speed only). Written ahead for
+#                        inject_short_write's 3 (caught only by the lib's unit test, which
+#                        `--test=it` skips): engine_action_log_injected_short_write_*, not yet
+#                        confirmed against them.
 #   store/atomic.rs    6: 3 caught (2 new: engine_writer_sweeps_*), 1 unviable, 2 equivalent:
 #                        sweep's count `+=` -> `-=` / `*=` (the count is unused)
 #   store/lock.rs      4: 3 caught, 1 unviable
-#   store/mod.rs       60: 25 tested, 25 caught (5 new: engine_store_io_failure_*,
-#                        engine_store_refusal_names_*, engine_run_sequence_*); 35 not tested
+#   store/mod.rs       60 (2026-12-16, `-C --test=it`, ~60 min for 56): 56 tested: 52 caught,
+#                        5 of them missed by the suite and caught by new tests (run with only
+#                        the new tests): check_root's root-metadata NotFound guard -> true
+#                        (engine_store_path_that_cannot_be_looked_up_*), its marker-read guard
+#                        -> true (engine_store_marker_that_cannot_be_read_*), read_blob ->
+#                        Ok(vec![]) / [0] / [1] (engine_store_read_blob_*; read_blob has no
+#                        caller in src); earlier new: engine_store_io_failure_*,
+#                        engine_store_refusal_names_*, engine_run_sequence_*. 4 unviable
+#                        (open_writer, open_reader, open_reader_or_empty x2 -> Default), 0
+#                        timeout, 0 equivalent. 4 not tested: run -> None / Some(Default),
+#                        latest_run -> None / Some(Default). engine_store_made_before_the_
+#                        marker_* (a pre-marker store is adopted) is aimed at looks_like_log's
+#                        mutants (not yet run) and also catches `153:24 delete !`.
 #   status.rs          38: 24 tested earlier (12 caught, 10 unviable, `||`->`&&` caught by
 #                        engine_status_predicts_*, PAR_MIN `>=`->`<` equivalent: both paths
 #                        give the same plan); the other 14 (counts()) caught, 4 of them only
@@ -65,4 +86,4 @@ export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-1}"
 # --in-place: reuse target/ (a fresh copy rebuilds everything for every run).
 # The timeout catches mutants that make a run loop (a hang is reported as "timeout").
 # -C --release: build and test in release, as `cargo test --release` (the project's test command).
-exec cargo mutants --in-place -C --release --timeout 600 "${args[@]}" ${MUTANTS_ARGS:-}
+exec cargo mutants --in-place -C --release --timeout "${MUTANTS_TIMEOUT:-600}" "${args[@]}" ${MUTANTS_ARGS:-}
