@@ -13,7 +13,9 @@ use nalgebra::{Matrix3, UnitQuaternion};
 use super::belt::Belt;
 use super::body::{BodyStatus, RigidBody};
 use super::body_set::{BodyHandle, BodySet};
-use super::contact::{Cap, Collider, ColliderShape, ContactPair, Face, pair_forces, place_face};
+use super::contact::{
+    Cap, Collider, ColliderShape, ContactPair, Face, collider_aabb, pair_forces, place_face,
+};
 use super::curve::Curve;
 use super::error::SimError;
 use super::integration_parameters::IntegrationParameters;
@@ -412,6 +414,11 @@ impl World {
             .iter()
             .map(|f| place_face(f, &self.bodies))
             .collect();
+        let boxes: Vec<(V3, V3)> = self
+            .colliders
+            .iter()
+            .map(|c| collider_aabb(c, &self.bodies))
+            .collect();
         let mut scratch = Vec::new();
         let mut out = Vec::new();
         for pair in &mut self.pairs {
@@ -427,6 +434,7 @@ impl World {
                 dt,
                 p.max_compression_fraction,
                 t,
+                &boxes[pair.collider],
                 &mut scratch,
                 &mut out,
             )?;

@@ -99,13 +99,13 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        9,
+        10,
         "a546290e07a28e4f6e447021aa6124da99ba33f49e7e94b3210adf07c3163a88",
     ),
     (
         "metrics",
         "metrics",
-        11,
+        12,
         "9e92bdead165ae70ab1ea8fb3d45a49ddc1b62081e2c278ca64a00cfd6634c2c",
     ),
     (

@@ -49,21 +49,20 @@ pub fn inputs(spec: &BoosterSpec, anchor: LapAnchorChoice, rs: &RouteSettings) -
 }
 
 /// The crash world of the reference booster with narrow lap guides and the fixed shoulder
-/// guide, routed with the forward anchors, under the nominal pulse at the default
-/// settings, before the belt's tightening; with the crash's integration parameters.
-pub fn reference_crash_scene() -> (CrashScene, IntegrationParameters) {
+/// guide, routed with the forward anchors, under the nominal pulse at settings `cs`, before
+/// the belt's tightening; with the crash's integration parameters.
+pub fn reference_crash_scene(cs: &CrashSettings) -> (CrashScene, IntegrationParameters) {
     let s = super::route_fixture::spec(
         dag::booster::LapGuide::Narrow,
         dag::booster::ShoulderGuide::Fixed,
     );
     let i = inputs(&s, LapAnchorChoice::Forward, &RouteSettings::default());
-    let cs = CrashSettings::default();
     let pulse = Curve::new(Pulse::nominal_fmvss213().curve_points(cs.duration_ms)).unwrap();
     let sc = crash_scene(
-        &i.model, &i.settled, &i.routed, &i.booster, &i.bench, &pulse, &cs,
+        &i.model, &i.settled, &i.routed, &i.booster, &i.bench, &pulse, cs,
     )
     .unwrap();
-    (sc, crash_parameters(&i.settled, &cs))
+    (sc, crash_parameters(&i.settled, cs))
 }
 
 /// Route `spec` for `anchor`, crash it with `cs` and compute its metrics.

@@ -5,11 +5,12 @@
 //! system with its reaction, so nothing else may change it.
 
 use super::crash_fixture::reference_crash_scene;
+use dag::scene::CrashSettings;
 use dag::sim::IntegrationParameters;
 
 #[test]
 fn crash_momentum_changes_by_the_impulse_of_gravity_the_pulse_and_the_bench() {
-    let (mut sc, p) = reference_crash_scene();
+    let (mut sc, p) = reference_crash_scene(&CrashSettings::default());
     let w = &mut sc.world;
     let p0 = w.momentum();
     let p = IntegrationParameters {

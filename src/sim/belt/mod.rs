@@ -76,11 +76,6 @@ pub struct Span {
     pub tension: Vec<f64>,
     /// Obstacle each node pressed hardest at the last step and its depth (mm).
     pub contact: Vec<Option<(usize, f64)>>,
-    /// Obstacle whose soft zone each node follows: it entered the zone and has stayed in
-    /// contact with that obstacle since, so its law does not jump to the hard penalty when
-    /// the contact normal turns out of the zone's cone (a node 30 mm deep in the chest would
-    /// be thrown out at 15 kN, and the energy of that jump would come from nowhere).
-    pub latched: Vec<Option<usize>>,
 }
 
 impl Span {
@@ -404,14 +399,12 @@ impl Belt {
         let mut e = 0.0;
         for s in &self.spans {
             for (i, x) in s.nodes.iter().enumerate() {
-                for (oi, (po, ob)) in placed.iter().zip(&self.obstacles).enumerate() {
+                for (po, ob) in placed.iter().zip(&self.obstacles) {
                     if let Some((d, n)) = po.distance(x, r)
                         && d < r
                     {
                         let depth = r - d;
-                        let was = s.latched.get(i).copied().flatten();
-                        let zone = soft_zone(ob, &bodies[ob.body], &n)
-                            .or(ob.zone.as_ref().filter(|_| was == Some(oi)));
+                        let zone = soft_zone(ob, &bodies[ob.body], &n);
                         e += match zone {
                             Some(z) => {
                                 let past = (depth - z.stop_depth_mm).max(0.0);
@@ -836,12 +829,9 @@ impl Belt {
             let mut fd = std::mem::take(&mut self.dissipative[k]);
             let mut contact = std::mem::take(&mut self.spans[k].contact);
             contact.clear();
-            let mut latched = std::mem::take(&mut self.spans[k].latched);
             let s = &self.spans[k];
             contact.resize(s.nodes.len(), None);
-            latched.resize(s.nodes.len(), None);
             for i in 0..s.nodes.len() {
-                let was = latched[i].take();
                 let x = s.nodes[i];
                 let m = node_mass(p, s, i) * p.mass_scale;
                 let node_length = 0.5 * (s.l0[i] + s.l0[i + 1]);
@@ -861,11 +851,7 @@ impl Belt {
                     let vrel = s.velocities[i] - body.point_velocity(&x);
                     let vn = vrel.dot(&n);
                     let hard_c = 2.0 * p.contact_damping_ratio * (kc * m).sqrt();
-                    let zone =
-                        soft_zone(ob, body, &n).or(ob.zone.as_ref().filter(|_| was == Some(oi)));
-                    if zone.is_some() && latched[i].is_none() {
-                        latched[i] = Some(oi);
-                    }
+                    let zone = soft_zone(ob, body, &n);
                     let (elastic, damping) = match zone {
                         Some(z) => {
                             self.zone_depth_mm[oi] = self.zone_depth_mm[oi].max(depth);
@@ -905,7 +891,6 @@ impl Belt {
                 f[i] += total;
             }
             self.spans[k].contact = contact;
-            self.spans[k].latched = latched;
             self.forces[k] = f;
             self.dissipative[k] = fd;
         }
@@ -1112,7 +1097,6 @@ fn mesh_polyline(poly: &[V3], le: f64) -> Span {
     Span {
         velocities: vec![V3::zeros(); nodes.len()],
         contact: vec![None; nodes.len()],
-        latched: vec![None; nodes.len()],
         tension: vec![0.0; l0.len()],
         nodes,
         l0,
@@ -1144,7 +1128,6 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
             s.nodes.push(prev + (b.position_mm - prev) * t);
             s.velocities.push(b.velocity);
             s.contact.push(None);
-            s.latched.push(None);
             let l = s.l0[i];
             s.l0[i] = l * t;
             s.l0.push(l * (1.0 - t));
@@ -1153,7 +1136,6 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
             s.nodes.pop();
             s.velocities.pop();
             s.contact.pop();
-            s.latched.pop();
             let l = s.l0.pop().unwrap_or(0.0);
             grow_end(s, true, l);
             s.tension.pop();
@@ -1172,7 +1154,6 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
                 .insert(0, a.position_mm + (next - a.position_mm) * t);
             s.velocities.insert(0, a.velocity);
             s.contact.insert(0, None);
-            s.latched.insert(0, None);
             let l = s.l0[0];
             s.l0[0] = l * (1.0 - t);
             s.l0.insert(0, l * t);
@@ -1181,7 +1162,6 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
             s.nodes.remove(0);
             s.velocities.remove(0);
             s.contact.remove(0);
-            s.latched.remove(0);
             let l = s.l0.remove(0);
             grow_end(s, false, l);
             s.tension.remove(0);

@@ -139,6 +139,48 @@ fn overlaps(a: &(V3, V3), b: &(V3, V3)) -> bool {
     (0..3).all(|k| a.0[k] <= b.1[k] && b.0[k] <= a.1[k])
 }
 
+/// World bounding box of a collider at its body's pose: the box `patches` tests each face
+/// against, computed once per step for all the collider's pairs.
+pub(crate) fn collider_aabb(c: &Collider, bodies: &BodySet) -> (V3, V3) {
+    let b = &bodies[c.body];
+    match &c.shape {
+        ColliderShape::Ellipsoid {
+            centre_mm,
+            rotation,
+            semi_axes_mm,
+        } => {
+            let centre = b.world_point(centre_mm);
+            let rot = (b.rotation * rotation).to_rotation_matrix();
+            let m = rot.matrix()
+                * nalgebra::Matrix3::from_diagonal(&semi_axes_mm.component_mul(semi_axes_mm))
+                * rot.matrix().transpose();
+            let r_ext = V3::new(m[(0, 0)].sqrt(), m[(1, 1)].sqrt(), m[(2, 2)].sqrt());
+            (centre - r_ext, centre + r_ext)
+        }
+        ColliderShape::Capsule {
+            p0_mm,
+            p1_mm,
+            radius_mm,
+        } => {
+            let (p0, p1) = (b.world_point(p0_mm), b.world_point(p1_mm));
+            let rv = V3::repeat(*radius_mm);
+            (p0.inf(&p1) - rv, p0.sup(&p1) + rv)
+        }
+        ColliderShape::Nodes { points_mm, .. } => {
+            let r = b.rotation.to_rotation_matrix();
+            let base = b.com_mm - r * b.mass.com_local_mm;
+            let mut lo = V3::repeat(f64::INFINITY);
+            let mut hi = V3::repeat(f64::NEG_INFINITY);
+            for p in points_mm {
+                let w = base + r * p;
+                lo = lo.inf(&w);
+                hi = hi.sup(&w);
+            }
+            (lo, hi)
+        }
+    }
+}
+
 /// Patches of a collider against a placed face.
 fn patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<Patch>) {
     let b = &bodies[c.body];
@@ -279,6 +321,7 @@ pub(crate) fn pair_forces(
     dt: f64,
     max_compression: f64,
     time_ms: f64,
+    collider_box: &(V3, V3),
     scratch: &mut Vec<Patch>,
     out: &mut Vec<(V3, V3, V3)>,
 ) -> Result<(), SimError> {
@@ -289,7 +332,9 @@ pub(crate) fn pair_forces(
     pair.max_strain = 0.0;
     pair.active_points = 0;
     pair.stiffness_kn_per_mm = 0.0;
-    patches(c, pf, bodies, scratch);
+    if overlaps(collider_box, &pf.aabb) {
+        patches(c, pf, bodies, scratch);
+    }
     if scratch.is_empty() {
         pair.points.iter_mut().for_each(PointState::lift_off);
         return Ok(());
