@@ -139,6 +139,21 @@ fn overlaps(a: &(V3, V3), b: &(V3, V3)) -> bool {
     (0..3).all(|k| a.0[k] <= b.1[k] && b.0[k] <= a.1[k])
 }
 
+/// An ellipsoid collider's world centre and its matrix `R diag(a^2) R^T` (the support
+/// radius along a unit `n` is `sqrt(n . M n)`).
+fn ellipsoid_in_world(
+    b: &super::body::RigidBody,
+    centre_mm: &V3,
+    rotation: &crate::geom::na::Q,
+    semi_axes_mm: &V3,
+) -> (V3, nalgebra::Matrix3<f64>) {
+    let rot = (b.rotation * rotation).to_rotation_matrix();
+    let m = rot.matrix()
+        * nalgebra::Matrix3::from_diagonal(&semi_axes_mm.component_mul(semi_axes_mm))
+        * rot.matrix().transpose();
+    (b.world_point(centre_mm), m)
+}
+
 /// World bounding box of a collider at its body's pose: the box `patches` tests each face
 /// against, computed once per step for all the collider's pairs.
 pub(crate) fn collider_aabb(c: &Collider, bodies: &BodySet) -> (V3, V3) {
@@ -149,11 +164,7 @@ pub(crate) fn collider_aabb(c: &Collider, bodies: &BodySet) -> (V3, V3) {
             rotation,
             semi_axes_mm,
         } => {
-            let centre = b.world_point(centre_mm);
-            let rot = (b.rotation * rotation).to_rotation_matrix();
-            let m = rot.matrix()
-                * nalgebra::Matrix3::from_diagonal(&semi_axes_mm.component_mul(semi_axes_mm))
-                * rot.matrix().transpose();
+            let (centre, m) = ellipsoid_in_world(b, centre_mm, rotation, semi_axes_mm);
             let r_ext = V3::new(m[(0, 0)].sqrt(), m[(1, 1)].sqrt(), m[(2, 2)].sqrt());
             (centre - r_ext, centre + r_ext)
         }
@@ -191,11 +202,7 @@ fn patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<Patch>
             rotation,
             semi_axes_mm,
         } => {
-            let centre = b.world_point(centre_mm);
-            let rot = (b.rotation * rotation).to_rotation_matrix();
-            let m = rot.matrix()
-                * nalgebra::Matrix3::from_diagonal(&semi_axes_mm.component_mul(semi_axes_mm))
-                * rot.matrix().transpose();
+            let (centre, m) = ellipsoid_in_world(b, centre_mm, rotation, semi_axes_mm);
             let mn = m * n;
             let r_n = n.dot(&mn).sqrt();
             let r_ext = V3::new(m[(0, 0)].sqrt(), m[(1, 1)].sqrt(), m[(2, 2)].sqrt());
