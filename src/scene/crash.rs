@@ -218,6 +218,10 @@ pub fn crash_scene(
                 o.zone = Some(SoftZone {
                     axis_local: forward_local,
                     min_cos: s.chest_zone_half_angle_deg.to_radians().cos(),
+                    edge_cos: (s.chest_zone_half_angle_deg + s.chest_zone_edge_deg)
+                        .min(180.0)
+                        .to_radians()
+                        .cos(),
                     stiffness_kn_per_mm2: s.chest_stiffness_kn_per_mm2,
                     damping_kn_ms_per_mm2: s.chest_damping_kn_ms_per_mm2,
                     stop_depth_mm: s.chest_stop_mm,
@@ -718,10 +722,18 @@ pub fn crash(
     if moved > s.booster_ejection_mm {
         flags.push(CrashFlag::BoosterEjected);
     }
-    let loaded = |spans: &[usize], k: usize| {
-        spans.iter().any(|&sp| {
-            channels[fixed + sp].values.get(k).copied().unwrap_or(0.0) as f64 > s.belt_loaded_kn
+    // belt loads as measured (SAE J211 filter class), not a one-sample spike
+    let belt_kn: Vec<Vec<f64>> = channels[fixed..fixed + spans.len()]
+        .iter()
+        .map(|c| {
+            let raw: Vec<f64> = c.values.iter().map(|v| *v as f64).collect();
+            crate::metrics::cfc_filter(&raw, s.history_interval_ms, s.belt_load_cfc)
         })
+        .collect();
+    let loaded = |spans: &[usize], k: usize| {
+        spans
+            .iter()
+            .any(|&sp| belt_kn[sp].get(k).copied().unwrap_or(0.0) > s.belt_loaded_kn)
     };
     let on_torso = get("shoulder_on_torso");
     let on_pelvis = get("lap_on_pelvis");

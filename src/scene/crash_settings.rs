@@ -94,6 +94,10 @@ pub struct CrashSettings {
     /// (deg): contact normals within it load the chest. estimate: the front of the ribcage,
     /// not the top of the shoulder.
     pub chest_zone_half_angle_deg: f64,
+    /// Width of the band beyond the half angle over which the chest's compliance fades into
+    /// the rigid shoulder and flank (deg). estimate: 15 deg; 0 is a sharp edge, whose jump
+    /// of the law at depth is not conservative (the energy balance drifted by 15 % with it).
+    pub chest_zone_edge_deg: f64,
     /// Allowed kinetic energy above the passive bound (the solver's energy check) as a
     /// fraction, as in settling.
     pub energy_growth_tolerance: f64,
@@ -114,6 +118,9 @@ pub struct CrashSettings {
     /// A belt counts as loaded above this tension (kN). estimate: well above the 14 N
     /// retractor pull, well below crash loads.
     pub belt_loaded_kn: f64,
+    /// Filter class of the belt loads the flags read (SAE J211: belt loads CFC 60, as the
+    /// metrics' peak belt forces).
+    pub belt_load_cfc: f64,
 }
 
 impl Default for CrashSettings {
@@ -146,12 +153,14 @@ impl Default for CrashSettings {
             chest_damping_kn_ms_per_mm2: 0.45 / 150.0,
             chest_stop_mm: 50.0,
             chest_zone_half_angle_deg: 60.0,
+            chest_zone_edge_deg: 15.0,
             energy_growth_tolerance: 0.05,
             energy_floor_j: 2.0,
             dt_safety: 0.8,
             subcycle_belt: true,
             booster_ejection_mm: 250.0,
             belt_loaded_kn: 0.5,
+            belt_load_cfc: 60.0,
         }
     }
 }
@@ -185,6 +194,7 @@ impl CrashSettings {
             ("dt_safety", self.dt_safety),
             ("booster_ejection_mm", self.booster_ejection_mm),
             ("belt_loaded_kn", self.belt_loaded_kn),
+            ("belt_load_cfc", self.belt_load_cfc),
         ];
         let non_negative = [
             ("gravity_mm_per_ms2", self.gravity_mm_per_ms2),
@@ -197,6 +207,7 @@ impl CrashSettings {
             ("friction_guides", self.friction_guides),
             ("retractor_spool_out_mm", self.retractor_spool_out_mm),
             ("tighten_ms", self.tighten_ms),
+            ("chest_zone_edge_deg", self.chest_zone_edge_deg),
             ("tighten_pull_kn", self.tighten_pull_kn),
             ("tighten_damping_per_ms", self.tighten_damping_per_ms),
             (

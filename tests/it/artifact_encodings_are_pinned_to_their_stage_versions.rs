@@ -99,14 +99,14 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        10,
-        "a546290e07a28e4f6e447021aa6124da99ba33f49e7e94b3210adf07c3163a88",
+        11,
+        "1a6ea1b7f30655dc66d65946d3af6bbd2a0659f1e68515990bf1856254d94081",
     ),
     (
         "metrics",
         "metrics",
-        12,
-        "9e92bdead165ae70ab1ea8fb3d45a49ddc1b62081e2c278ca64a00cfd6634c2c",
+        13,
+        "2cb5f4c86e1ed3130c4dbe0a7aabae37bb8d61c90e56fe5398775f4604aea09b",
     ),
     (
         "pulse",

@@ -4,39 +4,29 @@
 //! the work done from outside (gravity, the sled pulse, the retractor), up to the time
 //! integration's error. A force without its potential (a wrong lever arm, an unpaired
 //! reaction, a contact law that jumps, webbing created by the flow through a ring) shows as
-//! a drift of the balance.
-//!
-//! It runs with the whole upper torso as the chest's soft zone. At the default 60 degree
-//! zone the balance drifts by 149 J (15 % of the external work, by 96 ms): a belt node
-//! pressed 30 mm into the chest whose contact normal turns out of the zone's cone switches
-//! to the hard penalty at that depth and is thrown out; the zone's law is not a potential
-//! across its edge. Keeping a node on the zone's law while in contact closed that gap but
-//! let the shoulder belt sink through the shoulder (pilot design 0: head excursion 258 ->
-//! 633 mm), so it was not kept; a zone whose stiffness blends across its edge, with the
-//! tangential force of that blend, is the fix.
+//! a drift of the balance: with the chest zone's edge sharp (`chest_zone_edge_deg` = 0) a
+//! belt node pressed 30 mm into the chest whose contact normal turns out of the zone's cone
+//! switched to the hard penalty at that depth and was thrown out, and the balance drifts by
+//! 228 J of 985 J (23 %); the test asserts that it sees that drift. With the zone's law
+//! fading over the 15 degree band, its tangential force included, the drift is gone.
 //!
 //! Measured on the reference booster (narrow lap guides, fixed shoulder guide, forward
-//! anchors) at the crash's own step: the residual grows to about 45 J by 96 ms and to
-//! 100 J of 998 J of external work (10 %) by 120 ms, on the rebound, with the belt
-//! unloading. Some 10 J of it is the belt node contact (its first-order ellipsoid distance
-//! is not exactly a potential's gradient); most of the rest comes with the flow through the
-//! rings and the remeshing as the belt slackens, and shrinks with the belt's step (at 96 ms:
-//! 58 J at 8 us single-rate steps, 37 J at 4 us). The stated tolerance is 12 % of the
-//! external work (a common rule of thumb for explicit crash runs is a total-energy ratio
-//! within about 10 %: an estimate, not a cited standard).
+//! anchors) at the crash's own step: the residual grows to about 45 J by 96 ms and to 96 J
+//! of 975 J of external work (9.9 %) by 120 ms, on the rebound, with the belt unloading.
+//! Some 10 J of it is the belt node contact (its first-order ellipsoid distance is not
+//! exactly a potential's gradient); most of the rest comes with the flow through the rings
+//! and the remeshing as the belt slackens, and shrinks with the belt's step (at 96 ms: 58 J
+//! at 8 us single-rate steps, 37 J at 4 us). The stated tolerance is 12 % of the external
+//! work (a common rule of thumb for explicit crash runs is a total-energy ratio within about
+//! 10 %: an estimate, not a cited standard).
 
 use super::crash_fixture::reference_crash_scene;
 use dag::scene::CrashSettings;
 use dag::sim::Energies;
 
-#[test]
-fn crash_energy_balance_closes_against_the_external_work() {
-    let cs = CrashSettings {
-        // the whole upper torso is the chest zone: see the module doc
-        chest_zone_half_angle_deg: 180.0,
-        ..CrashSettings::default()
-    };
-    let (mut sc, p) = reference_crash_scene(&cs);
+/// The worst energy residual over the run (J, at ms) and the largest external work (J).
+fn balance(cs: &CrashSettings) -> ((f64, f64), f64) {
+    let (mut sc, p) = reference_crash_scene(cs);
     let w = &mut sc.world;
     // the balance is taken from the end of the first step: the settled contacts enter the
     // run compressed, and a face contact's stored energy is the work done on it in the run
@@ -63,6 +53,12 @@ fn crash_energy_balance_closes_against_the_external_work() {
         "worst residual {:+.2} J at {:.1} ms against {largest:.1} J of external work",
         worst.0, worst.1
     );
+    (worst, largest)
+}
+
+#[test]
+fn crash_energy_balance_closes_against_the_external_work() {
+    let (worst, largest) = balance(&CrashSettings::default());
     // the pulse does about a kilojoule on the occupant and booster in the sled's frame
     assert!(largest > 800.0, "external work {largest} J");
     assert!(
@@ -70,5 +66,16 @@ fn crash_energy_balance_closes_against_the_external_work() {
         "energy residual {:+.2} J at {:.1} ms against {largest:.1} J of external work",
         worst.0,
         worst.1
+    );
+    // and the balance sees a law that is not a potential: the chest zone with a sharp edge
+    let sharp = CrashSettings {
+        chest_zone_edge_deg: 0.0,
+        ..CrashSettings::default()
+    };
+    let (worst_sharp, largest_sharp) = balance(&sharp);
+    assert!(
+        worst_sharp.0.abs() > 0.18 * largest_sharp,
+        "sharp chest zone edge: residual {:+.2} J against {largest_sharp:.1} J",
+        worst_sharp.0
     );
 }

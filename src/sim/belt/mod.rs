@@ -403,17 +403,10 @@ impl Belt {
                     if let Some((d, n)) = po.distance(x, r)
                         && d < r
                     {
-                        let depth = r - d;
-                        let zone = soft_zone(ob, &bodies[ob.body], &n);
-                        e += match zone {
-                            Some(z) => {
-                                let past = (depth - z.stop_depth_mm).max(0.0);
-                                let node_length = 0.5 * (s.l0[i] + s.l0[i + 1]);
-                                0.5 * z.stiffness_kn_per_mm2 * node_length * depth * depth
-                                    + 0.5 * k * past * past
-                            }
-                            None => 0.5 * k * depth * depth,
-                        };
+                        let node_length = 0.5 * (s.l0[i] + s.l0[i + 1]);
+                        let law =
+                            node_law(ob, po, &bodies[ob.body], x, &n, r - d, node_length, k, 0.0);
+                        e += law.energy;
                     }
                 }
             }
@@ -851,19 +844,21 @@ impl Belt {
                     let vrel = s.velocities[i] - body.point_velocity(&x);
                     let vn = vrel.dot(&n);
                     let hard_c = 2.0 * p.contact_damping_ratio * (kc * m).sqrt();
-                    let zone = soft_zone(ob, body, &n);
-                    let (elastic, damping) = match zone {
-                        Some(z) => {
-                            self.zone_depth_mm[oi] = self.zone_depth_mm[oi].max(depth);
-                            let past = (depth - z.stop_depth_mm).max(0.0);
-                            let cz = z.damping_kn_ms_per_mm2 * node_length;
-                            (
-                                z.stiffness_kn_per_mm2 * node_length * depth + kc * past,
-                                cz + if past > 0.0 { hard_c } else { 0.0 },
-                            )
-                        }
-                        None => (kc * depth, hard_c),
-                    };
+                    let law = node_law(
+                        ob,
+                        &placed[oi],
+                        body,
+                        &x,
+                        &n,
+                        depth,
+                        node_length,
+                        kc,
+                        hard_c,
+                    );
+                    if law.in_zone {
+                        self.zone_depth_mm[oi] = self.zone_depth_mm[oi].max(depth);
+                    }
+                    let (elastic, damping) = (law.elastic, law.damping);
                     let fnorm = (elastic - damping * vn).max(0.0);
                     let vt = vrel - n * vn;
                     // what the other forces and the contacts already counted leave to stop
@@ -877,7 +872,7 @@ impl Belt {
                     } else {
                         need * (cap / need.norm())
                     };
-                    let fc = n * fnorm + ff;
+                    let fc = n * fnorm + law.tangential + ff;
                     // beyond the elastic force, the normal force and the friction dissipate
                     let dc = n * (fnorm - elastic) + ff;
                     total += fc;
@@ -962,11 +957,84 @@ impl Belt {
     }
 }
 
-/// The soft zone of obstacle `ob` on `body` that a contact normal `n` (world) falls in.
-fn soft_zone<'a>(ob: &'a Obstacle, body: &RigidBody, n: &V3) -> Option<&'a SoftZone> {
-    ob.zone
-        .as_ref()
-        .filter(|z| body.rotation.inverse_transform_vector(n).dot(&z.axis_local) >= z.min_cos)
+/// A node's contact law on one obstacle at depth `depth` (mm) with outward normal `n`.
+struct NodeLaw {
+    /// Normal elastic force (kN) and damping coefficient (kN ms/mm).
+    elastic: f64,
+    damping: f64,
+    /// Elastic energy (J).
+    energy: f64,
+    /// Tangential force of a soft zone's edge (kN): minus the gradient of the energy along
+    /// the surface where the zone's share changes.
+    tangential: V3,
+    /// Wholly inside a soft zone (its depth is the zone's deflection).
+    in_zone: bool,
+}
+
+/// The law of a node at `x` pressing obstacle `ob` (placed `po`, on `body`): the belt's
+/// hard penalty `kc`, or inside a soft zone the zone's (per mm of webbing, `node_length`,
+/// bottoming at its stop). Across the zone's edge band the two blend by the share `s` of
+/// the contact normal's cosine between `edge_cos` and `min_cos`: `U = s U_zone + (1 - s)
+/// U_hard`, the normal force its depth derivative, and the tangential force `-(U_zone -
+/// U_hard) ds/dx` (`dc/dx` of the cosine `c = n . a` taken as that of a sphere about the
+/// obstacle's centre, `(a - c n) / rho`): webbing pressed deep into the chest must come out
+/// to slide onto the rigid shoulder, and a node crossing the edge is not thrown out by a
+/// jump of the law.
+#[allow(clippy::too_many_arguments)]
+fn node_law(
+    ob: &Obstacle,
+    po: &PlacedObstacle,
+    body: &RigidBody,
+    x: &V3,
+    n: &V3,
+    depth: f64,
+    node_length: f64,
+    kc: f64,
+    hard_c: f64,
+) -> NodeLaw {
+    let hard = NodeLaw {
+        elastic: kc * depth,
+        damping: hard_c,
+        energy: 0.5 * kc * depth * depth,
+        tangential: V3::zeros(),
+        in_zone: false,
+    };
+    let Some(z) = &ob.zone else {
+        return hard;
+    };
+    let a = body.rotation.transform_vector(&z.axis_local);
+    let c = n.dot(&a);
+    let band = z.min_cos - z.edge_cos;
+    let share = if band > 0.0 {
+        ((c - z.edge_cos) / band).clamp(0.0, 1.0)
+    } else if c >= z.min_cos {
+        1.0
+    } else {
+        0.0
+    };
+    if share == 0.0 {
+        return hard;
+    }
+    let past = (depth - z.stop_depth_mm).max(0.0);
+    let k_zone = z.stiffness_kn_per_mm2 * node_length;
+    let zone_elastic = k_zone * depth + kc * past;
+    let zone_energy = 0.5 * k_zone * depth * depth + 0.5 * kc * past * past;
+    let zone_damping =
+        z.damping_kn_ms_per_mm2 * node_length + if past > 0.0 { hard_c } else { 0.0 };
+    let blend = |zone: f64, hard: f64| share * zone + (1.0 - share) * hard;
+    let tangential = if share < 1.0 {
+        let rho = (x - po.centre).norm().max(1.0);
+        (a - n * c) * ((hard.energy - zone_energy) / (band * rho))
+    } else {
+        V3::zeros()
+    };
+    NodeLaw {
+        elastic: blend(zone_elastic, hard.elastic),
+        damping: blend(zone_damping, hard.damping),
+        energy: blend(zone_energy, hard.energy),
+        tangential,
+        in_zone: share >= 1.0,
+    }
 }
 
 /// True if `x` is within `clearance` of one of the obstacles.

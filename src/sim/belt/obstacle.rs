@@ -44,6 +44,7 @@ pub struct Obstacle {
 
 /// A compliant region of an obstacle (a chest under the shoulder belt): a node whose
 /// contact normal, in the body frame, lies within the cone `normal . axis >= min_cos`
+/// (fading out to `edge_cos`)
 /// presses it with a stiffness and damping per mm of webbing (so the region's total
 /// stiffness does not depend on the mesh) until it bottoms out at a stop depth, and its
 /// depth is the region's deflection.
@@ -52,6 +53,9 @@ pub struct SoftZone {
     /// Cone axis in the body's reference frame (unit).
     pub axis_local: V3,
     pub min_cos: f64,
+    /// Cosine at the zone's outer edge (`<= min_cos`): between the two the zone's law fades
+    /// into the hard penalty (see the belt's node law); equal to `min_cos`, a sharp edge.
+    pub edge_cos: f64,
     /// Normal stiffness per mm of webbing in contact (kN/mm per mm).
     pub stiffness_kn_per_mm2: f64,
     /// Normal damping per mm of webbing in contact (kN ms/mm per mm).
