@@ -638,9 +638,7 @@ pub fn crash(
                 .count() as f64
         };
         let retractor = belt.points.last().expect("retractor");
-        let work = w.gravity_work_j
-            + w.prescribed_work_j
-            + w.belts.iter().map(|b| b.retractor_work_j).sum::<f64>();
+        let work = w.external_work_j();
         let row = [
             head.x,
             head.y,
@@ -750,9 +748,7 @@ pub fn crash(
         flags.push(CrashFlag::ShoulderBeltNeverLoaded);
     }
     let retractor = w.belts[0].points.last().expect("retractor");
-    let external = w.gravity_work_j
-        + w.prescribed_work_j
-        + w.belts.iter().map(|b| b.retractor_work_j).sum::<f64>();
+    let external = w.external_work_j();
     Ok(Crashed {
         lap_anchor: routed.lap_anchor.clone(),
         head_front_x0_mm: head_front_x(model, &settled.poses),

@@ -82,12 +82,18 @@ pub struct RunSummary {
     pub history: Vec<[f64; 2]>,
 }
 
-/// Stable step of a belt (ms): its stiffest node oscillator and its mass damping.
-fn belt_stable_ms(belt: &Belt) -> f64 {
+/// Stable step of a belt (ms): its stiffest node oscillator and its mass damping, and
+/// which of the two limits it.
+fn belt_stable(belt: &Belt) -> (f64, &'static str) {
     let (k, m, c) = belt.stable_oscillator();
+    let webbing = critical(k, m, c);
     let d = belt.params.mass_damping_per_ms;
     let damping = if d > 0.0 { 2.0 / d } else { f64::INFINITY };
-    critical(k, m, c).min(damping)
+    if damping < webbing {
+        (damping, "mass damping")
+    } else {
+        (webbing, "webbing")
+    }
 }
 
 /// Critical time step of an oscillator `k/m` with damping `c` (ms).
@@ -362,10 +368,8 @@ impl World {
         }
         // subcycled belts take their own substeps
         for belt in self.belts.iter().filter(|_| !p.subcycle_belts) {
-            consider(
-                belt_stable_ms(belt),
-                format!("belt {} (webbing)", belt.name),
-            );
+            let (dt, what) = belt_stable(belt);
+            consider(dt, format!("belt {} ({what})", belt.name));
         }
         for (_, b) in self.bodies.iter() {
             let d = b.mass_damping_per_ms.max();
@@ -449,7 +453,7 @@ impl World {
         let mut subcycled: Vec<Option<(V3, f64)>> = Vec::with_capacity(self.belts.len());
         for bi in 0..self.belts.len() {
             let n = if p.subcycle_belts {
-                (dt / (p.dt_safety * belt_stable_ms(&self.belts[bi]))).ceil()
+                (dt / (p.dt_safety * belt_stable(&self.belts[bi]).0)).ceil()
             } else {
                 1.0
             };
@@ -542,14 +546,20 @@ impl World {
         if self.predicted.len() != self.bodies.len() {
             self.predicted = self.bodies.clone();
         }
+        // what a body is (status, mass) may have changed since the last step
+        for ((_, b), q) in self.bodies.iter().zip(self.predicted.iter_mut()) {
+            if q.status != b.status {
+                q.status = b.status.clone();
+            }
+            q.mass.clone_from(&b.mass);
+            q.inv_inertia_local = b.inv_inertia_local;
+            q.rotation_locked = b.rotation_locked;
+        }
         let mut force = V3::zeros();
         let mut power = 0.0;
         for j in 0..n {
             let tau = j as f64 * h;
             for ((_, b), q) in self.bodies.iter().zip(self.predicted.iter_mut()) {
-                if q.status != b.status {
-                    q.status = b.status.clone();
-                }
                 q.com_mm = b.com_mm + b.velocity * tau;
                 q.rotation =
                     UnitQuaternion::from_scaled_axis(b.angular_velocity * tau) * b.rotation;
@@ -633,9 +643,7 @@ impl World {
                 most = (k, &belt.name);
             }
         }
-        let retractors: f64 = self.belts.iter().map(|b| b.retractor_work_j).sum();
-        let bound =
-            self.initial_kinetic_j + self.gravity_work_j + self.prescribed_work_j + retractors;
+        let bound = self.initial_kinetic_j + self.external_work_j();
         if ke > bound * (1.0 + p.energy_growth_tolerance) + p.energy_floor_j {
             return Err(SimError::EnergyGrowth {
                 time_ms: t,
@@ -677,10 +685,16 @@ impl World {
             dissipated_bodies_j: self.dissipated_bodies_j,
             dissipated_belt_nodes_j: self.belts.iter().map(|b| b.dissipated_nodes_j).sum(),
             dissipated_belt_flow_j: self.belts.iter().map(|b| b.dissipated_flow_j).sum(),
-            external_work_j: self.gravity_work_j
-                + self.prescribed_work_j
-                + self.belts.iter().map(|b| b.retractor_work_j).sum::<f64>(),
+            external_work_j: self.external_work_j(),
         }
+    }
+
+    /// Work done on the system from outside since the run started (J): gravity and body
+    /// loads, prescribed bodies, the retractors (and strap swings).
+    pub fn external_work_j(&self) -> f64 {
+        self.gravity_work_j
+            + self.prescribed_work_j
+            + self.belts.iter().map(|b| b.retractor_work_j).sum::<f64>()
     }
 
     /// Run to `p.end_time_ms`, calling `observe` every history interval (and at the end).

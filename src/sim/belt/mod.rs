@@ -1265,6 +1265,69 @@ mod tests {
         p
     }
 
+    /// On a sphere (where the edge law's `dc/dx = (a - c n) / rho` is exact) the node law's
+    /// force, normal plus tangential, is minus the gradient of its energy: inside the zone,
+    /// across its edge band and beyond it, at depths short of and past the zone's stop.
+    #[test]
+    fn node_law_force_is_minus_the_gradient_of_its_energy_across_the_zone_edge() {
+        let mut bodies = BodySet::default();
+        let body = bodies.insert(RigidBody::fixed("chest", V3::zeros(), Q::identity()));
+        let ob = Obstacle {
+            name: "sphere".into(),
+            body,
+            shape: ObstacleShape::Ellipsoid {
+                centre_mm: V3::zeros(),
+                rotation: Q::identity(),
+                semi_axes_mm: V3::new(100.0, 100.0, 100.0),
+            },
+            friction: 0.0,
+            zone: Some(SoftZone {
+                axis_local: -V3::x(),
+                min_cos: 60f64.to_radians().cos(),
+                edge_cos: 75f64.to_radians().cos(),
+                stiffness_kn_per_mm2: 0.1 / 150.0,
+                damping_kn_ms_per_mm2: 0.0,
+                stop_depth_mm: 25.0,
+            }),
+        };
+        let po = ob.place(&bodies);
+        let (rc, kc, node_length) = (0.6, 0.5, 25.0);
+        let law_at = |x: &V3| {
+            let (d, n) = po.distance(x, rc).expect("in reach");
+            (
+                node_law(&ob, &po, &bodies[body], x, &n, rc - d, node_length, kc, 0.0),
+                n,
+            )
+        };
+        let mut in_band = 0;
+        for deg in [30.0f64, 62.0, 67.5, 73.0, 80.0] {
+            for depth in [10.0, 30.0] {
+                let dir = V3::new(-deg.to_radians().cos(), deg.to_radians().sin(), 0.0);
+                let x = dir * (100.0 + rc - depth);
+                let (law, n) = law_at(&x);
+                let force = n * law.elastic + law.tangential;
+                let h = 1e-4;
+                let grad = V3::from_fn(|k, _| {
+                    let mut e = V3::zeros();
+                    e[k] = h;
+                    (law_at(&(x + e)).0.energy - law_at(&(x - e)).0.energy) / (2.0 * h)
+                });
+                let err = (force + grad).norm();
+                assert!(
+                    err <= 1e-5 * force.norm().max(1e-3),
+                    "{deg} deg, {depth} mm: force {force:?} against -grad {:?}",
+                    -grad
+                );
+                if law.tangential.norm() > 0.0 {
+                    in_band += 1;
+                    // the edge pushes the pressed node back toward the soft zone (-x)
+                    assert!(law.tangential.x < 0.0, "{deg} deg: {:?}", law.tangential);
+                }
+            }
+        }
+        assert_eq!(in_band, 6, "three angles in the band at two depths");
+    }
+
     #[test]
     fn the_upper_envelope_bridges_two_bumps_with_their_common_tangent() {
         // two bumps of height 10 at s = 2 and 8 on a span 0..10: the taut string runs

@@ -192,7 +192,8 @@ pub(crate) fn collider_aabb(c: &Collider, bodies: &BodySet) -> (V3, V3) {
     }
 }
 
-/// Patches of a collider against a placed face.
+/// Patches of a collider against a placed face (whose box its own box overlaps: the caller
+/// tests [`collider_aabb`] once per step).
 fn patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<Patch>) {
     let b = &bodies[c.body];
     let n = pf.normal;
@@ -205,10 +206,6 @@ fn patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<Patch>
             let (centre, m) = ellipsoid_in_world(b, centre_mm, rotation, semi_axes_mm);
             let mn = m * n;
             let r_n = n.dot(&mn).sqrt();
-            let r_ext = V3::new(m[(0, 0)].sqrt(), m[(1, 1)].sqrt(), m[(2, 2)].sqrt());
-            if !overlaps(&(centre - r_ext, centre + r_ext), &pf.aabb) {
-                return;
-            }
             let deepest = centre - mn / r_n;
             let delta = -pf.height(&deepest);
             if delta <= 0.0 || delta >= 2.0 * r_n {
@@ -235,10 +232,6 @@ fn patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<Patch>
         } => {
             let r = *radius_mm;
             let (p0, p1) = (b.world_point(p0_mm), b.world_point(p1_mm));
-            let rv = V3::repeat(r);
-            if !overlaps(&(p0.inf(&p1) - rv, p0.sup(&p1) + rv), &pf.aabb) {
-                return;
-            }
             let (d0, d1) = (pf.height(&p0), pf.height(&p1));
             for (p, d) in [(p0, d0), (p1, d1)] {
                 let delta = r - d;
