@@ -498,6 +498,7 @@ pub fn crash_parameters(settled: &Settled, s: &CrashSettings) -> IntegrationPara
         rest_kinetic_energy_j: 0.0,
         stop_at_rest_after_ms: None,
         subcycle_belts: s.subcycle_belt,
+        side_entry_strain: settled.settings.side_entry_strain,
     }
 }
 

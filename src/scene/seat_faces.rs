@@ -45,7 +45,13 @@ pub struct SeatFace {
     pub thickness_mm: f64,
     pub thickness_gradient: V3,
     pub law: NormalLaw,
+    /// The foam block it bounds ([`crate::sim::Face::block`]; 0: none).
+    pub block: u32,
 }
+
+/// Solid ids of the bench's two foam blocks.
+const CUSHION_BLOCK: u32 = 1;
+const BACK_BLOCK: u32 = 2;
 
 impl SeatFace {
     /// Outward unit normal.
@@ -72,6 +78,7 @@ impl SeatFace {
             friction,
             damping_ratio,
             touches,
+            block: self.block,
         }
     }
 }
@@ -103,6 +110,7 @@ fn extruded(
         thickness_mm: ta,
         thickness_gradient: d * ((tb - ta) / d.norm_squared()),
         law: law.clone(),
+        block: 0,
     }
 }
 
@@ -132,6 +140,7 @@ fn polygon(
         thickness_mm: t,
         thickness_gradient: V3::zeros(),
         law: law.clone(),
+        block: 0,
     })
 }
 
@@ -286,29 +295,86 @@ pub fn seat_faces(booster: &Booster, bench: &BenchSeat, wall_thickness_mm: f64) 
         }
     }
     let bench_law = foam_law(&bench.foam);
-    let c = &bench.cushion;
-    out.push(extruded(
-        "bench-cushion".into(),
-        FaceKind::BenchCushion,
-        c.surface_start_mm,
-        c.surface_end_mm,
-        c.width_mm,
-        c.thickness_mm,
-        c.thickness_mm,
-        &bench_law,
-    ));
-    let b = &bench.back;
-    out.push(extruded(
-        "bench-back".into(),
-        FaceKind::BenchBack,
-        b.surface_end_mm,
-        b.surface_start_mm,
-        b.width_mm,
-        b.thickness_mm,
-        b.thickness_mm,
-        &bench_law,
-    ));
+    let (c, b) = (&bench.cushion, &bench.back);
+    let [cushion_aft, back_low] = bight_corner(c, b);
+    let below = |p: P2, n: P2, t: f64| [p[0] - n[0] * t, p[1] - n[1] * t];
+    // Each block: its occupant surface and the free face at its far edge (the cushion's
+    // front, facing forward; the back's top, facing up), so what hangs over the edge and
+    // comes back meets the foam's side instead of entering the surface face at depth. The
+    // side's layer thickness is the block's own (the foam behind it is deeper, but an edge
+    // load compresses about a thickness of it; an estimate of this model).
+    let faces = [
+        (
+            "bench-cushion",
+            FaceKind::BenchCushion,
+            CUSHION_BLOCK,
+            cushion_aft,
+            c.surface_end_mm,
+            c,
+        ),
+        (
+            "bench-cushion-front",
+            FaceKind::BenchCushion,
+            CUSHION_BLOCK,
+            c.surface_end_mm,
+            below(c.surface_end_mm, c.outward_normal, c.thickness_mm),
+            c,
+        ),
+        (
+            "bench-back",
+            FaceKind::BenchBack,
+            BACK_BLOCK,
+            b.surface_end_mm,
+            back_low,
+            b,
+        ),
+        (
+            "bench-back-top",
+            FaceKind::BenchBack,
+            BACK_BLOCK,
+            below(b.surface_end_mm, b.outward_normal, b.thickness_mm),
+            b.surface_end_mm,
+            b,
+        ),
+    ];
+    for (name, kind, block, from, to, foam) in faces {
+        let mut f = extruded(
+            name.into(),
+            kind,
+            from,
+            to,
+            foam.width_mm,
+            foam.thickness_mm,
+            foam.thickness_mm,
+            &bench_law,
+        );
+        f.block = block;
+        out.push(f);
+    }
     out
+}
+
+/// Where the bench faces start so that they cover the corner block of foam at the bight:
+/// the cushion's surface line carried aft to the back's rear plane, the back's carried down
+/// to the cushion's bottom plane. Ending both at the bight left the corner without contact:
+/// a booster's aft-bottom nodes sank into it freely and then entered the cushion's face
+/// 98 mm deep when the booster moved forward (seen as runaway penetrations in 5 of the
+/// pilot's 60 crashes). A point in the corner is compressed by both faces, as its foam is.
+fn bight_corner(c: &crate::booster::FoamBlock, b: &crate::booster::FoamBlock) -> [P2; 2] {
+    let dot = |u: P2, v: P2| u[0] * v[0] + u[1] * v[1];
+    // along the cushion aft by e, the back's height drops by e (along_c . n_b)
+    let e_c = b.thickness_mm / dot(c.along, b.outward_normal).max(1e-3);
+    let e_b = c.thickness_mm / dot(b.along, c.outward_normal).max(1e-3);
+    [
+        [
+            c.surface_start_mm[0] - c.along[0] * e_c,
+            c.surface_start_mm[1] - c.along[1] * e_c,
+        ],
+        [
+            b.surface_start_mm[0] - b.along[0] * e_b,
+            b.surface_start_mm[1] - b.along[1] * e_b,
+        ],
+    ]
 }
 
 /// Booster contact nodes (global, mm) with their tributary areas (mm^2), one set per face:

@@ -379,6 +379,7 @@ pub fn settle(
         rest_kinetic_energy_j: s.rest_kinetic_energy_mj * 1e-3,
         stop_at_rest_after_ms: None,
         subcycle_belts: false,
+        side_entry_strain: s.side_entry_strain,
     };
     let bight = V3::new(
         booster.profile.bight_mm[0],

@@ -144,6 +144,11 @@ pub struct SettleSettings {
     pub force_window_ms: f64,
     /// Runaway penetration: compression beyond this fraction of a layer's thickness.
     pub max_compression_fraction: f64,
+    /// A booster node first met deeper than this fraction of a bench layer's thickness came
+    /// in over the layer's edge (`IntegrationParameters::side_entry_strain`). estimate: 10 %,
+    /// five times what a node closes in one step at 20 m/s; a booster corner hanging over
+    /// the cushion's front entered its top 98 mm deep on the way back.
+    pub side_entry_strain: f64,
     /// Allowed kinetic energy above the passive bound (fraction).
     pub energy_growth_tolerance: f64,
 }
@@ -186,6 +191,7 @@ impl Default for SettleSettings {
             history_interval_ms: 5.0,
             force_window_ms: 100.0, // estimate
             max_compression_fraction: 0.98,
+            side_entry_strain: 0.1, // estimate
             energy_growth_tolerance: 0.05,
         }
     }
@@ -214,6 +220,7 @@ impl SettleSettings {
             ("history_interval_ms", self.history_interval_ms),
             ("force_window_ms", self.force_window_ms),
             ("max_compression_fraction", self.max_compression_fraction),
+            ("side_entry_strain", self.side_entry_strain),
         ];
         for (n, v) in positive {
             if !(v.is_finite() && v > 0.0) {

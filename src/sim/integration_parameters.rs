@@ -35,6 +35,11 @@ pub struct IntegrationParameters {
     /// impulse is exact, so momentum still balances). The step is then set by the bodies
     /// alone: light, stiff webbing no longer drags every rigid contact down to its step.
     pub subcycle_belts: bool,
+    /// A contact node that was clear of a face at the last step and is now deeper in it
+    /// than this fraction of its thickness (plus twice what it closed in the step) came in
+    /// through the layer's side, over an edge: it is left to the face it crossed until it
+    /// leaves, not thrown out of this one at its full depth.
+    pub side_entry_strain: f64,
 }
 
 impl Default for IntegrationParameters {
@@ -51,6 +56,7 @@ impl Default for IntegrationParameters {
             rest_kinetic_energy_j: 1e-3,
             stop_at_rest_after_ms: None,
             subcycle_belts: false,
+            side_entry_strain: 0.1,
         }
     }
 }

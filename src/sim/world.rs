@@ -246,8 +246,16 @@ impl World {
                 if !self.bodies[c.body].is_dynamic() && !self.bodies[f.body].is_dynamic() {
                     continue;
                 }
+                let siblings = (0..self.faces.len())
+                    .filter(|&j| {
+                        j != fi
+                            && f.block != 0
+                            && self.faces[j].block == f.block
+                            && self.faces[j].body == f.body
+                    })
+                    .collect();
                 self.pairs
-                    .push(ContactPair::new(ci, fi, c.shape.point_count()));
+                    .push(ContactPair::new(ci, fi, siblings, c.shape.point_count()));
             }
         }
         // the passive bound starts from the kinetic energy and what belts store in contact
@@ -433,10 +441,10 @@ impl World {
                 pair,
                 c,
                 f,
-                &placed[pair.face],
+                &placed,
                 &self.bodies,
                 dt,
-                p.max_compression_fraction,
+                p,
                 t,
                 &boxes[pair.collider],
                 &mut scratch,

@@ -512,7 +512,7 @@ pub struct TableStage;
 
 impl DomainStage for TableStage {
     const NAME: &'static str = "study-table";
-    const VERSION: u32 = 5;
+    const VERSION: u32 = 6;
     const DESCRIBE: &'static str = "study table: one row per design, or per design and lap-anchor variant with routes (booster, mass, seed, PSIS gap, steps, settling, belt fit, crash metrics); exports metrics.csv and metric plots";
     const INPUTS: &'static [&'static str] = &[
         "designs",

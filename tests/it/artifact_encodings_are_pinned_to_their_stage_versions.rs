@@ -87,20 +87,20 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "settled",
         "settle",
-        3,
-        "05ae50e43f5e4918742308f3a5e19f090591db3b4248d83bccd82d0b2b0b9123",
+        4,
+        "c34ab92dd6b737bcbf935d6c40fe93d8b6fe4cfad27cd29aa2b239c8d752d0a0",
     ),
     (
         "routed",
         "route",
-        9,
-        "c6366c3db60d5d43f1ee1ff9afce98f9f0042952dd2f22ce0be38c297582a537",
+        10,
+        "1f31d440b2abcfb21825c14d294cd398da55db0671541be7c6a610565222b91c",
     ),
     (
         "crashed",
         "crash",
-        11,
-        "1a6ea1b7f30655dc66d65946d3af6bbd2a0659f1e68515990bf1856254d94081",
+        12,
+        "fcc4424409ac5cdbd5c7d9c62932b30a3fead81939174f1863c89ee8b3e8e77e",
     ),
     (
         "metrics",
@@ -117,8 +117,8 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "study-table",
         "study-table",
-        5,
-        "a4ac328cf33249801d4a58ad32143cfcc3c7a3054ca0f4594eec43a062ac1af7",
+        6,
+        "b9df6a9add6e6563da02a4c56302068bd4a3c748471a9bfb20f41253d10c5950",
     ),
 ];
 

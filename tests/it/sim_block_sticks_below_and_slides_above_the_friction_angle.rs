@@ -57,6 +57,7 @@ fn incline(deg: f64) -> (World, V3) {
         },
         damping_ratio: 0.5,
         touches: 1,
+        block: 0,
     });
     let a = 50.0;
     w.add_collider(Collider {

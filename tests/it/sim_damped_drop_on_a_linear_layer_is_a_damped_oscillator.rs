@@ -49,6 +49,7 @@ fn world(z0: f64, zeta: f64) -> World {
         friction: Friction::none(),
         damping_ratio: zeta,
         touches: 1,
+        block: 0,
     });
     w.add_collider(Collider {
         name: "node".into(),

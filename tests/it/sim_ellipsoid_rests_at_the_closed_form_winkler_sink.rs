@@ -3,7 +3,9 @@
 //! plane: a sphere cap `pi delta^2 (R - delta / 3)`, an ellipsoid (affine image of the
 //! sphere cap about its support radius along the normal) and a capsule lying flat (its core
 //! length times the circular segment area plus the two half-sphere ends, one sphere cap).
-//! The pair reports the weight as its normal force.
+//! Sunk past its equator a sphere goes on compressing the layer under its whole silhouette:
+//! `V` is then the shadow volume `pi R^3 (2/3 + delta/R - 1)`, not the shrinking volume
+//! below the plane. The pair reports the weight as its normal force.
 
 use std::f64::consts::PI;
 
@@ -20,7 +22,7 @@ const E: f64 = 3.5e-4; // GPa (0.35 MPa): sinks of 1 to 4 mm for 1 kg
 
 /// A fixed 400 mm square face at z = 0 with damping ratio 0.5, and the body `b` carrying
 /// `shape`, which starts touching the face at rest (the caller places it).
-fn settle(shape: ColliderShape, b: RigidBody) -> (f64, f64, f64) {
+fn settle(shape: ColliderShape, b: RigidBody, e: f64) -> (f64, f64, f64) {
     let mut w = World::new();
     let ground = w.add_body(RigidBody::fixed("ground", V3::zeros(), Q::identity()));
     let body = w.add_body(b);
@@ -36,10 +38,11 @@ fn settle(shape: ColliderShape, b: RigidBody) -> (f64, f64, f64) {
         ],
         thickness_mm: H_LAYER,
         thickness_gradient: V3::zeros(),
-        law: NormalLaw::Linear { modulus_gpa: E },
+        law: NormalLaw::Linear { modulus_gpa: e },
         friction: Friction::none(),
         damping_ratio: 0.5,
         touches: 1,
+        block: 0,
     });
     w.add_collider(Collider {
         name: "shape".into(),
@@ -125,7 +128,11 @@ fn sphere_rests_where_e_over_h_times_the_cap_volume_is_its_weight() {
         rotation: Q::identity(),
         semi_axes_mm: V3::repeat(r),
     };
-    check("sphere", settle(shape, body("sphere", r, false)), expected);
+    check(
+        "sphere",
+        settle(shape, body("sphere", r, false), E),
+        expected,
+    );
 }
 
 #[test]
@@ -150,7 +157,7 @@ fn ellipsoid_rests_at_the_cap_of_its_support_radius_along_the_normal() {
     // (curvature radius c^2 / b < b), which this test is not about
     check(
         "ellipsoid",
-        settle(shape, body("ellipsoid", r_n, true)),
+        settle(shape, body("ellipsoid", r_n, true), E),
         expected,
     );
 }
@@ -170,7 +177,11 @@ fn capsule_lying_flat_rests_at_the_segment_plus_end_caps_sink() {
         radius_mm: r,
     };
     // rotation locked: the capsule's roll about its axis is neutral
-    let (sink_err, _) = check("capsule", settle(shape, body("capsule", r, true)), expected);
+    let (sink_err, _) = check(
+        "capsule",
+        settle(shape, body("capsule", r, true), E),
+        expected,
+    );
     // the end caps matter: without them the sink would be deeper by more than 5 %
     let no_caps = root(
         |d| {
@@ -180,4 +191,37 @@ fn capsule_lying_flat_rests_at_the_segment_plus_end_caps_sink() {
         r,
     );
     assert!((no_caps - expected) / expected > 0.05 && sink_err.abs() < 1e-3);
+}
+
+#[test]
+fn sphere_sunk_past_its_equator_rests_at_the_shadow_volume_sink() {
+    // a 2.5 mm sphere (small: it settles within the run) on a layer soft enough to take it
+    // 1.5 radii down
+    let r = 2.5;
+    let shadow = |d: f64| {
+        if d <= r {
+            PI * d * d * (r - d / 3.0)
+        } else {
+            PI * r.powi(3) * (2.0 / 3.0 + d / r - 1.0)
+        }
+    };
+    let e = M * G * H_LAYER / shadow(1.5 * r);
+    let expected = root(|d| e / H_LAYER * shadow(d) - M * G, 2.0 * r);
+    assert!((expected - 1.5 * r).abs() < 1e-9);
+    // the volume below the plane would leave it 0.1 mm deeper (fails the 0.1 % check)
+    let below_plane = root(
+        |d| e / H_LAYER * PI * d * d * (r - d / 3.0) - M * G,
+        2.0 * r,
+    );
+    assert!((below_plane - expected) / expected > 0.03);
+    let shape = ColliderShape::Ellipsoid {
+        centre_mm: V3::zeros(),
+        rotation: Q::identity(),
+        semi_axes_mm: V3::repeat(r),
+    };
+    check(
+        "sphere past its equator",
+        settle(shape, body("sphere", r, false), e),
+        expected,
+    );
 }

@@ -47,6 +47,7 @@ fn square_face(
         friction: fr,
         damping_ratio: zeta,
         touches: 1,
+        block: 0,
     }
 }
 

@@ -27,6 +27,7 @@ fn floor(body: BodyHandle, name: &str, e: f64, h: f64, zeta: f64, fr: Friction) 
         friction: fr,
         damping_ratio: zeta,
         touches: 1,
+        block: 0,
     }
 }
 

@@ -45,6 +45,7 @@ fn rebound_speed(hu: f64, shape: f64) -> f64 {
         friction: Friction::none(),
         damping_ratio: 0.0,
         touches: 1,
+        block: 0,
     });
     w.add_collider(Collider {
         name: "node".into(),

@@ -44,6 +44,7 @@ fn prescribed_wall_doubles_the_speed_of_what_it_hits() {
         friction: Friction::none(),
         damping_ratio: 0.0,
         touches: 1,
+        block: 0,
     });
     w.add_collider(Collider {
         name: "block-node".into(),

@@ -23,6 +23,12 @@ pub struct Face {
     pub damping_ratio: f64,
     /// Collider groups this face touches (bit mask against `Collider::groups`).
     pub touches: u32,
+    /// Convex solid the face bounds on its body (0: none). A shape inside the solid is
+    /// pushed out through the face it sinks least into only: a pelvis sunk below the top
+    /// edge of a cushion's front face is held up by the top, not also thrown forward out
+    /// of the front at its whole depth behind it. (Nodes follow
+    /// `IntegrationParameters::side_entry_strain` instead.)
+    pub block: u32,
 }
 
 impl Face {

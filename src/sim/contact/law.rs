@@ -178,4 +178,24 @@ mod tests {
         // at stress 1e-5 the foam is compressed 10 mm and the tissue 1 mm
         assert!((ks.force(&cap, 11.0).0 - 1e-5).abs() < 1e-18);
     }
+
+    #[test]
+    fn a_sphere_sunk_past_its_equator_into_a_plateau_foam_stiffens_and_loads_more() {
+        // a 10 mm sphere 15.5 mm into 100 mm of foam that yields at 5 % strain: the layer
+        // under its silhouette goes on compressing, force and stiffness keep rising
+        let law = NormalLaw::foam(vec![[0.0, 0.0], [0.05, 1e-4], [0.6, 1.2e-4]], 0.2, 5.0).unwrap();
+        let k = Knots::new(&law, 100.0, None);
+        let cap = Cap::Ellipsoid {
+            abc: 1000.0,
+            r_n: 10.0,
+        };
+        let (f0, k0) = k.force(&cap, 9.0);
+        let (f1, k1) = k.force(&cap, 15.5);
+        assert!(k1 > 0.0 && k0 > 0.0, "tangent stiffness {k0} {k1}");
+        assert!(f1 > f0);
+        // past the equator the force grows at the plateau slope over the silhouette
+        let (f2, _) = k.force(&cap, 16.5);
+        let plateau = 0.2e-4 / 55.0; // GPa per mm of compression, second segment
+        assert!(((f2 - f1) - plateau * std::f64::consts::PI * 100.0).abs() < 1e-12);
+    }
 }

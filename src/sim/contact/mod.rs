@@ -25,6 +25,7 @@ pub(crate) fn knots_for(f: &Face, h: f64, soft: Option<SoftLayer>) -> Knots {
 
 use super::body_set::BodySet;
 use super::error::SimError;
+use super::integration_parameters::IntegrationParameters;
 use crate::geom::na::V3;
 
 /// Gauss-Legendre points and weights on [-1, 1] (4 points) for capsule strips.
@@ -66,6 +67,8 @@ impl PointState {
 pub struct ContactPair {
     pub collider: usize,
     pub face: usize,
+    /// The other faces of the face's solid ([`Face::block`]).
+    pub(crate) siblings: Vec<usize>,
     points: Vec<PointState>,
     /// Force on the collider's body at the last step (kN, world).
     pub force_kn: V3,
@@ -80,13 +83,17 @@ pub struct ContactPair {
     pub peak_depth_mm: f64,
     /// Tangent normal stiffness at the last step (kN/mm), for the stability check.
     pub stiffness_kn_per_mm: f64,
+    /// Evaluated at least once since it was built (what touches at its first step is in
+    /// contact, however deep: a run starting preloaded).
+    evaluated: bool,
 }
 
 impl ContactPair {
-    pub(crate) fn new(collider: usize, face: usize, n_points: usize) -> Self {
+    pub(crate) fn new(collider: usize, face: usize, siblings: Vec<usize>, n_points: usize) -> Self {
         Self {
             collider,
             face,
+            siblings,
             points: vec![PointState::default(); n_points],
             force_kn: V3::zeros(),
             normal_kn: 0.0,
@@ -95,6 +102,7 @@ impl ContactPair {
             active_points: 0,
             peak_depth_mm: 0.0,
             stiffness_kn_per_mm: 0.0,
+            evaluated: false,
         }
     }
 
@@ -193,8 +201,39 @@ pub(crate) fn collider_aabb(c: &Collider, bodies: &BodySet) -> (V3, V3) {
 }
 
 /// Patches of a collider against a placed face (whose box its own box overlaps: the caller
-/// tests [`collider_aabb`] once per step).
-fn patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<Patch>) {
+/// tests [`collider_aabb`] once per step). `siblings`, the other faces of the face's solid,
+/// take a shape that sinks less deep into one of them: inside a solid only the shallowest of
+/// its faces pushes a shape out (a pelvis sunk below the cushion front's top edge is held up
+/// by the top, not thrown forward out of the front at its whole depth behind it).
+fn patches(
+    c: &Collider,
+    pf: &PlacedFace,
+    siblings: &[&PlacedFace],
+    bodies: &BodySet,
+    out: &mut Vec<Patch>,
+) {
+    let start = out.len();
+    shape_patches(c, pf, bodies, out);
+    // nodes have their own rule (`IntegrationParameters::side_entry_strain`)
+    if siblings.is_empty() || out.len() == start || matches!(c.shape, ColliderShape::Nodes { .. }) {
+        return;
+    }
+    let depth = |ps: &[Patch]| ps.iter().map(|p| p.delta).fold(0.0, f64::max);
+    let mine = depth(&out[start..]);
+    let mut other = Vec::new();
+    for q in siblings {
+        other.clear();
+        shape_patches(c, q, bodies, &mut other);
+        let d = depth(&other);
+        if d > 0.0 && d < mine {
+            out.truncate(start);
+            return;
+        }
+    }
+}
+
+/// The patches of a collider's shape against one face.
+fn shape_patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<Patch>) {
     let b = &bodies[c.body];
     let n = pf.normal;
     match &c.shape {
@@ -316,10 +355,10 @@ pub(crate) fn pair_forces(
     pair: &mut ContactPair,
     c: &Collider,
     f: &Face,
-    pf: &PlacedFace,
+    placed: &[PlacedFace],
     bodies: &BodySet,
     dt: f64,
-    max_compression: f64,
+    params: &IntegrationParameters,
     time_ms: f64,
     collider_box: &(V3, V3),
     scratch: &mut Vec<Patch>,
@@ -332,11 +371,14 @@ pub(crate) fn pair_forces(
     pair.max_strain = 0.0;
     pair.active_points = 0;
     pair.stiffness_kn_per_mm = 0.0;
+    let pf = &placed[pair.face];
     if overlaps(collider_box, &pf.aabb) {
-        patches(c, pf, bodies, scratch);
+        let siblings: Vec<&PlacedFace> = pair.siblings.iter().map(|&j| &placed[j]).collect();
+        patches(c, pf, &siblings, bodies, scratch);
     }
     if scratch.is_empty() {
         pair.points.iter_mut().for_each(PointState::lift_off);
+        pair.evaluated = true;
         return Ok(());
     }
     for s in &mut pair.points {
@@ -347,6 +389,36 @@ pub(crate) fn pair_forces(
     let inv = bc.inv_mass() + bf.inv_mass();
     let m_eff = if inv > 0.0 { 1.0 / inv } else { 0.0 };
     let n = pf.normal;
+    // A node clear of the face at the last step and now deep in it came in over the layer's
+    // edge: the face it crossed holds it, this one leaves it alone. At a run's start (what
+    // touches is preloaded) a node inside a solid belongs to the face it is least deep in.
+    if matches!(c.shape, ColliderShape::Nodes { .. }) {
+        let points = &pair.points;
+        if pair.evaluated {
+            scratch.retain(|p| {
+                if points[p.state].last_delta > 0.0 {
+                    return true;
+                }
+                let closing = (bf.point_velocity(&p.point) - bc.point_velocity(&p.point)).dot(&n);
+                let limit = params.side_entry_strain * pf.thickness_at(&p.point)
+                    + 2.0 * closing.max(0.0) * dt;
+                p.delta <= limit
+            });
+        } else if !pair.siblings.is_empty() {
+            scratch.retain(|p| {
+                let w = p.point - n * p.delta;
+                !pair.siblings.iter().any(|&j| {
+                    let q = &placed[j];
+                    let d = q.height(&w);
+                    d < 0.0
+                        && -d < p.delta
+                        && -d <= 2.0 * q.thickness_at(&w)
+                        && q.contains(&(w - q.normal * d))
+                })
+            });
+        }
+    }
+    pair.evaluated = true;
     // Elastic forces per patch, grouped by contact point.
     let mut groups: Vec<(usize, f64, f64, f64, V3)> = Vec::new(); // state, F, K, depth, F-weighted point
     let mut k_all = 0.0;
@@ -354,7 +426,7 @@ pub(crate) fn pair_forces(
     for p in scratch.iter() {
         let h = pf.thickness_at(&p.point);
         let strain = p.delta / h;
-        if strain > max_compression {
+        if strain > params.max_compression_fraction {
             return Err(SimError::RunawayPenetration {
                 time_ms,
                 collider: c.name.clone(),
@@ -383,7 +455,8 @@ pub(crate) fn pair_forces(
     }
     pair.peak_depth_mm = pair.peak_depth_mm.max(pair.max_depth_mm);
     pair.stiffness_kn_per_mm = k_all;
-    let c_total = 2.0 * f.damping_ratio * (k_all * m_eff).sqrt();
+    // a softening foam (a falling stress) can make the tangent stiffness negative: no damping
+    let c_total = 2.0 * f.damping_ratio * (k_all * m_eff).max(0.0).sqrt();
     for (state, fe, ke, depth, weighted) in groups {
         let point = if fe > 0.0 {
             weighted / fe
@@ -420,7 +493,9 @@ pub(crate) fn pair_forces(
             // the pair's critical damping in shear, shared by the points like their stiffness
             let c_t = 2.0
                 * f.damping_ratio
-                * (fr.tangential_stiffness_ratio * k_all * m_eff).sqrt()
+                * (fr.tangential_stiffness_ratio * k_all * m_eff)
+                    .max(0.0)
+                    .sqrt()
                 * if k_all > 0.0 { ke / k_all } else { 0.0 };
             let trial = -(stick * k_t) - v_t * c_t;
             let mu = if s.sliding {
