@@ -36,14 +36,26 @@
 #                        again); `file_len / 384` -> `%` (a capacity hint). 1 missed, no test
 #                        yet: a reader's open treating any error as NotFound (caught since by
 #                        engine_action_log_that_cannot_be_opened_*). 130 not tested yet (the
-#                        2026-12-16 run did not reach them); expected equivalent among them:
-#                        fill's drop guard `pos > base` (x3) and `end - have` -> `+` (the window
-#                        only grows), sync's fsync (x3), the injected short write's length
-#                        `/ 2` -> `% 2` (test-only; the cut-back hides it), CHUNK `<<` -> `>>`
-#                        (reads per frame instead of per 4 MB: speed only). Written ahead for
-#                        inject_short_write's 3 (caught only by the lib's unit test, which
-#                        `--test=it` skips): engine_action_log_injected_short_write_*, not yet
-#                        confirmed against them.
+#                        2026-12-16 run did not reach them; which 74 it covered was not kept).
+#                        2026-12-20 (`-C --test=it`, `-- engine`, MUTANTS_TIMEOUT=90; from
+#                        damaged_path on first, as the earlier runs reported fill/open/scan):
+#                        103 tested: 91 caught (1 new: engine_action_log_opened_read_only_*, for
+#                        append's read-only guard `||` -> `&&`, which let a reader of an existing
+#                        log write and poison itself; the lib's read_only_log_refuses_appends
+#                        also catches it), 7 unviable (get / record / key_for_path /
+#                        record_for_path -> Some(Default), entries / paths -> once(Default) x3),
+#                        1 timeout (parse_frame's end `pos + (..)` -> `*`: the scan stays at 0),
+#                        4 equivalent: the injected short write's length `/ 2` -> `% 2`
+#                        (test-only; the cut-back hides it); sync -> Ok(()) and its guard ->
+#                        true / false (fsync only). inject_short_write's 3 caught by
+#                        engine_action_log_injected_short_write_* (confirmed). Not reached on
+#                        2026-12-20 (some may be among the earlier 74): append's `delete !`,
+#                        len `+=` x2, `at + HEADER` x2, read_at x3, put, tombstone, alias x2,
+#                        and lines 75-336 (HEADER, checksum, frame, offset_in, CHUNK, Window,
+#                        open, scan: 89); 101 in all.
+#                        Expected equivalent among them: fill's drop guard `pos > base` (x3)
+#                        and `end - have` -> `+` (the window only grows),
+#                        CHUNK `<<` -> `>>` (reads per frame instead of per 4 MB: speed only).
 #   store/atomic.rs    6: 3 caught (2 new: engine_writer_sweeps_*), 1 unviable, 2 equivalent:
 #                        sweep's count `+=` -> `-=` / `*=` (the count is unused)
 #   store/lock.rs      4: 3 caught, 1 unviable
@@ -56,10 +68,12 @@
 #                        caller in src); earlier new: engine_store_io_failure_*,
 #                        engine_store_refusal_names_*, engine_run_sequence_*. 4 unviable
 #                        (open_writer, open_reader, open_reader_or_empty x2 -> Default), 0
-#                        timeout, 0 equivalent. 4 not tested: run -> None / Some(Default),
-#                        latest_run -> None / Some(Default). engine_store_made_before_the_
+#                        timeout, 0 equivalent. The 4 left (2026-12-20): run / latest_run ->
+#                        None caught, -> Some(Default) unviable (RunRecord has no Default):
+#                        60 tested, 54 caught, 6 unviable. engine_store_made_before_the_
 #                        marker_* (a pre-marker store is adopted) is aimed at looks_like_log's
-#                        mutants (not yet run) and also catches `153:24 delete !`.
+#                        mutants (all 5 caught on 2026-12-20) and also catches
+#                        `153:24 delete !`.
 #   status.rs          38: 24 tested earlier (12 caught, 10 unviable, `||`->`&&` caught by
 #                        engine_status_predicts_*, PAR_MIN `>=`->`<` equivalent: both paths
 #                        give the same plan); the other 14 (counts()) caught, 4 of them only
