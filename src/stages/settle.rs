@@ -63,7 +63,7 @@ pub struct SettleStage;
 
 impl DomainStage for SettleStage {
     const NAME: &'static str = "settle";
-    const VERSION: u32 = 4;
+    const VERSION: u32 = 5;
     const DESCRIBE: &'static str = "step 4: settle occupant and booster under gravity on the bench (embedded solver, Table A3)";
     const INPUTS: &'static [&'static str] = &["placement", "booster", "seat", "occupant"];
     const OUTPUTS: &'static [&'static str] = &["settled"];

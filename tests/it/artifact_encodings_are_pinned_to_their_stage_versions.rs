@@ -87,8 +87,8 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "settled",
         "settle",
-        4,
-        "c34ab92dd6b737bcbf935d6c40fe93d8b6fe4cfad27cd29aa2b239c8d752d0a0",
+        5,
+        "ae9bb4bb1f09ab351d4ebe3a1abbadfa0f66e12f98920301087decbdfc85689b",
     ),
     (
         "routed",
@@ -99,7 +99,7 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        12,
+        13,
         "fcc4424409ac5cdbd5c7d9c62932b30a3fead81939174f1863c89ee8b3e8e77e",
     ),
     (

@@ -3,7 +3,10 @@
 //! of one solid (`block` 1) or unrelated (`block` 0).
 
 use dag::geom::na::{Q, V3};
-use dag::sim::{BodyHandle, Face, Friction, NormalLaw, RigidBody, World};
+use dag::sim::{
+    BodyHandle, Collider, ColliderShape, Face, Friction, MassProperties, NormalLaw, RigidBody,
+    SoftLayer, World,
+};
 
 /// A world with the ground and the block's two faces (linear law `e` GPa over `h` mm,
 /// damping ratio `zeta`, no friction); returns the world and the ground.
@@ -41,4 +44,27 @@ pub fn block_world(e: f64, h: f64, zeta: f64, block: u32) -> (World, BodyHandle)
         ],
     ));
     (w, ground)
+}
+
+/// A free sphere of mass `m` kg and radius `r` mm centred at `at`, colliding in group 1
+/// with an optional soft layer.
+pub fn add_sphere(w: &mut World, m: f64, r: f64, at: V3, soft: Option<SoftLayer>) -> BodyHandle {
+    let body = w.add_body(RigidBody::new(
+        "sphere",
+        MassProperties::spherical(m, V3::zeros(), r),
+        at,
+        Q::identity(),
+    ));
+    w.add_collider(Collider {
+        name: "sphere".into(),
+        body,
+        shape: ColliderShape::Ellipsoid {
+            centre_mm: V3::zeros(),
+            rotation: Q::identity(),
+            semi_axes_mm: V3::repeat(r),
+        },
+        soft_layer: soft,
+        groups: 1,
+    });
+    body
 }

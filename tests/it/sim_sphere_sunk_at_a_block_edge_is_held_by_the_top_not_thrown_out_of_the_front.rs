@@ -7,10 +7,10 @@
 
 use std::f64::consts::PI;
 
-use dag::geom::na::{Q, V3};
-use dag::sim::{Collider, ColliderShape, IntegrationParameters, MassProperties, RigidBody};
+use dag::geom::na::V3;
+use dag::sim::IntegrationParameters;
 
-use crate::block_fixture::block_world;
+use crate::block_fixture::{add_sphere, block_world};
 
 const H: f64 = 50.0;
 const M: f64 = 1.0;
@@ -31,23 +31,7 @@ fn rest(block: u32) -> Result<(f64, f64), String> {
     let (mut w, _) = block_world(e, H, 0.5, block);
     let x0 = 0.8 * R;
     // placed at its rest depth
-    let body = w.add_body(RigidBody::new(
-        "sphere",
-        MassProperties::spherical(M, V3::zeros(), 10.0),
-        V3::new(x0, 0.0, R - 1.5 * R),
-        Q::identity(),
-    ));
-    w.add_collider(Collider {
-        name: "sphere".into(),
-        body,
-        shape: ColliderShape::Ellipsoid {
-            centre_mm: V3::zeros(),
-            rotation: Q::identity(),
-            semi_axes_mm: V3::repeat(R),
-        },
-        soft_layer: None,
-        groups: 1,
-    });
+    let body = add_sphere(&mut w, M, R, V3::new(x0, 0.0, R - 1.5 * R), None);
     let p = IntegrationParameters {
         end_time_ms: 100.0,
         dt_ms: Some(0.02),

@@ -51,6 +51,8 @@ pub struct SoftLayer {
 pub(crate) struct Knots {
     pub u: Vec<f64>,
     pub sigma: Vec<f64>,
+    /// Compliance of the shape's soft layer in series (mm per GPa; 0 without one).
+    pub c_soft: f64,
 }
 
 impl Knots {
@@ -63,6 +65,7 @@ impl Knots {
                 Knots {
                     u: vec![0.0, 1.0],
                     sigma: vec![0.0, 1.0 / compliance],
+                    c_soft,
                 }
             }
             NormalLaw::Foam { loading, .. } => {
@@ -76,9 +79,27 @@ impl Knots {
                     u.push(h * p[0] + c_soft * p[1]);
                     sigma.push(p[1]);
                 }
-                Knots { u, sigma }
+                Knots { u, sigma, c_soft }
             }
         }
+    }
+
+    /// Stress (GPa) of the column compressed `u` (mm), face layer and soft layer together.
+    pub fn stress(&self, u: f64) -> f64 {
+        if u <= 0.0 {
+            return 0.0;
+        }
+        let n = self.u.len();
+        let k = self.u[..n - 1]
+            .partition_point(|&uk| uk <= u)
+            .saturating_sub(1);
+        self.sigma[k] + self.slope(k) * (u - self.u[k])
+    }
+
+    /// Strain of the face's own layer (its compression over thickness `h`) when the column
+    /// is compressed `u` in all: the soft layer in series takes `c_soft sigma` of it.
+    pub fn layer_strain(&self, u: f64, h: f64) -> f64 {
+        (u - self.c_soft * self.stress(u)) / h
     }
 
     fn slope(&self, k: usize) -> f64 {
@@ -177,6 +198,15 @@ mod tests {
         let ks = Knots::new(&law, 100.0, Some(soft));
         // at stress 1e-5 the foam is compressed 10 mm and the tissue 1 mm
         assert!((ks.force(&cap, 11.0).0 - 1e-5).abs() < 1e-18);
+        // the foam's own strain: 10 % there, and past the last knot at its slope
+        assert!((ks.layer_strain(11.0, 100.0) - 0.1).abs() < 1e-12);
+        assert!((ks.layer_strain(30.0 + 1.5, 100.0) - 0.3).abs() < 1e-12);
+        let at = |e: f64| 100.0 * e + 1e5 * (2e-5 + (e - 0.5) * 2.5e-5);
+        assert!((ks.layer_strain(at(0.7), 100.0) - 0.7).abs() < 1e-12);
+        assert!(
+            (k.layer_strain(30.0, 100.0) - 0.3).abs() < 1e-12,
+            "no soft layer"
+        );
     }
 
     #[test]

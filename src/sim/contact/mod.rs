@@ -425,7 +425,12 @@ pub(crate) fn pair_forces(
     let mut knots: Option<(f64, Knots)> = None;
     for p in scratch.iter() {
         let h = pf.thickness_at(&p.point);
-        let strain = p.delta / h;
+        if knots.as_ref().is_none_or(|(hk, _)| *hk != h) {
+            knots = Some((h, Knots::new(&f.law, h, c.soft_layer)));
+        }
+        let knots_h = &knots.as_ref().expect("set above").1;
+        // the face layer's own share of the compression (a shape's soft layer takes the rest)
+        let strain = knots_h.layer_strain(p.delta, h);
         if strain > params.max_compression_fraction {
             return Err(SimError::RunawayPenetration {
                 time_ms,
@@ -437,10 +442,7 @@ pub(crate) fn pair_forces(
         }
         pair.max_depth_mm = pair.max_depth_mm.max(p.delta);
         pair.max_strain = pair.max_strain.max(strain);
-        if knots.as_ref().is_none_or(|(hk, _)| *hk != h) {
-            knots = Some((h, Knots::new(&f.law, h, c.soft_layer)));
-        }
-        let (fe, ke) = knots.as_ref().expect("set above").1.force(&p.cap, p.delta);
+        let (fe, ke) = knots_h.force(&p.cap, p.delta);
         k_all += ke;
         // a contact point's patches come out of `patches` one after the other
         match groups.last_mut().filter(|g| g.0 == p.state) {
