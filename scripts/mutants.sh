@@ -50,8 +50,9 @@
 #                        true / false (fsync only). inject_short_write's 3 caught by
 #                        engine_action_log_injected_short_write_* (confirmed).
 #                        2026-12-21 (same settings; the 101 not reached on 2026-12-20, the
-#                        likeliest to be missed first): 39 tested: 29 caught, 0 new, 0 unviable,
-#                        0 timeout, 10 equivalent (reported missed): CHUNK `<<` -> `>>` (a
+#                        likeliest to be missed and append's first): 51 tested: 41 caught, 0
+#                        new, 0 unviable, 0 timeout, 10 equivalent (reported missed): CHUNK
+#                        `<<` -> `>>` (a
 #                        0-byte chunk: each fill reads just what it needs, speed only); fill's
 #                        `base + len` -> `*` (re-read, same bytes), the fix's `pos < base` ->
 #                        `<=` (the window is re-read from pos, same bytes), the drop guard
@@ -61,18 +62,17 @@
 #                        resync's first `pos += 1` -> `*=` and scan's tail `good_end <
 #                        file_len` -> `<=` (as above). All 10 were among the expected
 #                        equivalents; none is a behaviour a lib unit test could see either.
-#                        Totals 2026-12-20/21: 142 tested: 120 caught, 7 unviable, 1 timeout,
-#                        14 equivalent; 62 not tested yet (some may be among the 2026-12-16
+#                        Totals 2026-12-20/21: 154 tested: 132 caught, 7 unviable, 1 timeout,
+#                        14 equivalent; 50 not tested yet (some may be among the 2026-12-16
 #                        74): HEADER's first `+` x2, checksum x2, frame x3, offset_in x4, fill
 #                        -> Ok(true/false), its end check `<=`, `base += drop` x2, `file_len -
 #                        have` x2, `old + want` x2, Window::get x5, open -> Default, the
 #                        reader's NotFound guard x3, scan -> Ok(..) x6, `HEADER + SUM` x2, the
 #                        loop's `pos + min <= file_len` x3, `pos + HEADER` x4, resync's magic
-#                        test `&&` / `==`, its inner `pos += 1` x2, `corrupt_frames += 1` x2,
-#                        append's `delete !`, len `+=` x2, `at + HEADER` x2, read_at x3, put,
-#                        tombstone, alias x2. Run them with
+#                        test `&&` / `==`, its inner `pos += 1` x2, `corrupt_frames += 1` x2.
+#                        Run them with
 #                        `--re 'actions.rs:(75:25|152|161|172|191|205|21[02]|219:9|220|227|239|
-#                        286|29[2589]|309|312|315|448:12|48[56]|499|510|532|538):'` (one line).
+#                        286|29[2589]|309|312|315):'` (one line).
 #   store/atomic.rs    6: 3 caught (2 new: engine_writer_sweeps_*), 1 unviable, 2 equivalent:
 #                        sweep's count `+=` -> `-=` / `*=` (the count is unused)
 #   store/lock.rs      4: 3 caught, 1 unviable
