@@ -208,7 +208,7 @@ fn sphere_sunk_past_its_equator_rests_at_the_shadow_volume_sink() {
     let e = M * G * H_LAYER / shadow(1.5 * r);
     let expected = root(|d| e / H_LAYER * shadow(d) - M * G, 2.0 * r);
     assert!((expected - 1.5 * r).abs() < 1e-9);
-    // the volume below the plane would leave it 0.1 mm deeper (fails the 0.1 % check)
+    // the volume below the plane would leave it 0.15 mm (4 %) deeper (fails the 0.1 % check)
     let below_plane = root(
         |d| e / H_LAYER * PI * d * d * (r - d / 3.0) - M * G,
         2.0 * r,

@@ -208,7 +208,8 @@ pub(crate) fn collider_aabb(c: &Collider, bodies: &BodySet) -> (V3, V3) {
 fn patches(
     c: &Collider,
     pf: &PlacedFace,
-    siblings: &[&PlacedFace],
+    placed: &[PlacedFace],
+    siblings: &[usize],
     bodies: &BodySet,
     out: &mut Vec<Patch>,
 ) {
@@ -221,15 +222,22 @@ fn patches(
     let depth = |ps: &[Patch]| ps.iter().map(|p| p.delta).fold(0.0, f64::max);
     let mine = depth(&out[start..]);
     let mut other = Vec::new();
-    for q in siblings {
+    for &j in siblings {
         other.clear();
-        shape_patches(c, q, bodies, &mut other);
+        shape_patches(c, &placed[j], bodies, &mut other);
         let d = depth(&other);
         if d > 0.0 && d < mine {
             out.truncate(start);
             return;
         }
     }
+}
+
+/// How deep a node at world point `w` is in a face's layer, if it is in it: behind the
+/// plane, within twice the local thickness, over the polygon.
+fn node_depth(pf: &PlacedFace, w: &V3) -> Option<f64> {
+    let d = pf.height(w);
+    (d < 0.0 && -d <= 2.0 * pf.thickness_at(w) && pf.contains(&(w - pf.normal * d))).then_some(-d)
 }
 
 /// The patches of a collider's shape against one face.
@@ -333,13 +341,12 @@ fn shape_patches(c: &Collider, pf: &PlacedFace, bodies: &BodySet, out: &mut Vec<
                 if (0..3).any(|k| w[k] < lo[k] || w[k] > hi[k]) {
                     continue;
                 }
-                let d = pf.height(&w);
-                if d >= 0.0 || -d > 2.0 * pf.thickness_at(&w) || !pf.contains(&(w - n * d)) {
+                let Some(depth) = node_depth(pf, &w) else {
                     continue;
-                }
+                };
                 out.push(Patch {
-                    point: w - n * d,
-                    delta: -d,
+                    point: w + n * depth,
+                    delta: depth,
                     cap: Cap::Column { area: *a },
                     state: i,
                 });
@@ -373,8 +380,7 @@ pub(crate) fn pair_forces(
     pair.stiffness_kn_per_mm = 0.0;
     let pf = &placed[pair.face];
     if overlaps(collider_box, &pf.aabb) {
-        let siblings: Vec<&PlacedFace> = pair.siblings.iter().map(|&j| &placed[j]).collect();
-        patches(c, pf, &siblings, bodies, scratch);
+        patches(c, pf, placed, &pair.siblings, bodies, scratch);
     }
     if scratch.is_empty() {
         pair.points.iter_mut().for_each(PointState::lift_off);
@@ -407,14 +413,10 @@ pub(crate) fn pair_forces(
         } else if !pair.siblings.is_empty() {
             scratch.retain(|p| {
                 let w = p.point - n * p.delta;
-                !pair.siblings.iter().any(|&j| {
-                    let q = &placed[j];
-                    let d = q.height(&w);
-                    d < 0.0
-                        && -d < p.delta
-                        && -d <= 2.0 * q.thickness_at(&w)
-                        && q.contains(&(w - q.normal * d))
-                })
+                !pair
+                    .siblings
+                    .iter()
+                    .any(|&j| node_depth(&placed[j], &w).is_some_and(|d| d < p.delta))
             });
         }
     }
