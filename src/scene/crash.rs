@@ -63,9 +63,8 @@ pub enum CrashFlag {
     LapBeltNeverLoaded,
     /// The shoulder belt never carried `belt_loaded_kn`.
     ShoulderBeltNeverLoaded,
-    /// When tightening ended, a lap or shoulder span carried less than
-    /// `slack_tension_fraction` of the tightening pull: the crash starts with slack
-    /// (webbing still creeping in, or held back where it bends over an edge).
+    /// Tightening was still drawing webbing in when it ended: more than `slack_residual_mm`
+    /// over its last `slack_window_ms`, so the crash starts with slack still coming out.
     BeltSlackAtStart,
 }
 
@@ -119,10 +118,12 @@ pub struct Crashed {
     /// Start state of the references the metrics use (mm, global).
     pub head_front_x0_mm: f64,
     pub flags: Vec<CrashFlag>,
-    /// Belt tension when tightening ended (kN): the least over the lap spans and over the
-    /// shoulder spans of a span's mean element tension.
-    pub tightened_lap_kn: f64,
-    pub tightened_shoulder_kn: f64,
+    /// Webbing the tightening took in (mm): the slack routing left and the stretch of the
+    /// pull.
+    pub tighten_takeup_mm: f64,
+    /// Of it, what came in over the tightening's last `slack_window_ms` (mm; at the rate of
+    /// a shorter tightening, over that time): slack still coming out when the pulse starts.
+    pub tighten_residual_mm: f64,
     /// Webbing paid out of the retractor and whether it locked.
     pub retractor_payout_mm: f64,
     pub retractor_locked: bool,
@@ -428,21 +429,16 @@ fn lap_above_asis(path: &[V3], asis: V3, rot: &Q) -> f64 {
 }
 
 /// The tightening phase before the pulse (`CrashSettings::tighten_ms`), then the belt's
-/// crash state back: friction on, the retractor at its spool force with its lock, the
+/// crash state back: ring friction on, the retractor at its spool force with its lock, the
 /// occupant and the booster free, time and work at zero.
-/// Tighten the belt (see `CrashSettings::tighten_ms`); returns the least mean span tension
-/// of the lap and of the shoulder spans when it ends (kN).
+///
+/// The belt is form-found at the pull ([`crate::sim::Belt::form_tension_kn`]): every element
+/// carries it where it lies, the webbing draws taut over the occupant and the booster,
+/// whose contact friction holds it where routing laid it as a tester's hands do, and the
+/// crash starts at one tension everywhere. Returns the webbing taken in (mm) and the part
+/// of it taken in over the last `slack_window_ms` (at the rate of the whole run when that
+/// was shorter).
 fn tighten(sc: &mut CrashScene, s: &CrashSettings) -> Result<(f64, f64), CrashError> {
-    let least = |sc: &CrashScene, spans: &[usize]| {
-        spans
-            .iter()
-            .map(|&k| {
-                let t = &sc.world.belts[0].spans[k].tension;
-                t.iter().sum::<f64>() / t.len().max(1) as f64
-            })
-            .fold(f64::INFINITY, f64::min)
-            .min(f64::MAX)
-    };
     if s.tighten_ms <= 0.0 {
         return Ok((0.0, 0.0));
     }
@@ -459,9 +455,6 @@ fn tighten(sc: &mut CrashScene, s: &CrashSettings) -> Result<(f64, f64), CrashEr
     let loads = std::mem::take(&mut w.body_loads);
     let belt = &mut w.belts[0];
     let saved = belt.clone();
-    for o in &mut belt.obstacles {
-        o.friction = 0.0;
-    }
     for p in &mut belt.points {
         p.kind = match p.kind {
             PointKind::Slipring { .. } => PointKind::Slipring { friction: 0.0 },
@@ -474,8 +467,11 @@ fn tighten(sc: &mut CrashScene, s: &CrashSettings) -> Result<(f64, f64), CrashEr
     }
     belt.params.mass_damping_per_ms = s.tighten_damping_per_ms;
     belt.params.mass_damping_along = 1.0;
-    let p = IntegrationParameters {
-        end_time_ms: s.tighten_ms,
+    belt.form_tension_kn = Some(s.tighten_pull_kn);
+    let webbing0 = belt.webbing_mm();
+    let window_start = (s.tighten_ms - s.slack_window_ms).max(0.0);
+    let mut p = IntegrationParameters {
+        end_time_ms: window_start,
         dt_safety: s.dt_safety,
         gravity_mm_ms2: V3::new(0.0, 0.0, -s.gravity_mm_per_ms2),
         energy_growth_tolerance: s.energy_growth_tolerance,
@@ -483,11 +479,16 @@ fn tighten(sc: &mut CrashScene, s: &CrashSettings) -> Result<(f64, f64), CrashEr
         history_interval_ms: s.tighten_ms,
         ..IntegrationParameters::default()
     };
+    if window_start > 0.0 {
+        w.run(&p, |_| {})?;
+    }
+    let webbing1 = w.belts[0].webbing_mm();
+    p.end_time_ms = s.tighten_ms;
     w.run(&p, |_| {})?;
-    let tension = (least(sc, &sc.lap_spans), least(sc, &sc.shoulder_spans));
     let w = &mut sc.world;
     let belt = &mut w.belts[0];
-    belt.obstacles = saved.obstacles;
+    let webbing2 = belt.webbing_mm();
+    belt.form_tension_kn = None;
     for (p, q) in belt.points.iter_mut().zip(&saved.points) {
         p.kind = q.kind.clone();
         p.payout_mm = 0.0;
@@ -504,7 +505,12 @@ fn tighten(sc: &mut CrashScene, s: &CrashSettings) -> Result<(f64, f64), CrashEr
     }
     w.body_loads = loads;
     w.restart();
-    Ok(tension)
+    // at the window's rate when tightening was shorter than the window
+    let window = s.tighten_ms - window_start;
+    Ok((
+        webbing0 - webbing2,
+        (webbing1 - webbing2) * s.slack_window_ms / window,
+    ))
 }
 
 /// The crash run's integration parameters (the step is chosen from the stable estimate).
@@ -536,7 +542,7 @@ pub fn crash(
     s: &CrashSettings,
 ) -> Result<Crashed, CrashError> {
     let mut sc = crash_scene(model, settled, routed, booster, bench, pulse_g, s)?;
-    let (tightened_lap_kn, tightened_shoulder_kn) = tighten(&mut sc, s)?;
+    let (tighten_takeup_mm, tighten_residual_mm) = tighten(&mut sc, s)?;
     let mut p = crash_parameters(settled, s);
     // the largest step under the safe one that divides the history interval: the
     // channels are sampled at exactly their stated rate
@@ -771,10 +777,7 @@ pub fn crash(
     if !(0..times.len()).any(|k| loaded(&sc.shoulder_spans, k)) {
         flags.push(CrashFlag::ShoulderBeltNeverLoaded);
     }
-    if s.tighten_ms > 0.0
-        && tightened_lap_kn.min(tightened_shoulder_kn)
-            < s.slack_tension_fraction * s.tighten_pull_kn
-    {
+    if tighten_residual_mm > s.slack_residual_mm {
         flags.push(CrashFlag::BeltSlackAtStart);
     }
     let retractor = w.belts[0].points.last().expect("retractor");
@@ -789,8 +792,8 @@ pub fn crash(
         lap_spans: sc.lap_spans.clone(),
         shoulder_spans: sc.shoulder_spans.clone(),
         flags,
-        tightened_lap_kn,
-        tightened_shoulder_kn,
+        tighten_takeup_mm,
+        tighten_residual_mm,
         retractor_payout_mm: retractor.payout_mm,
         retractor_locked: retractor.locked,
         added_belt_mass_kg: sc.added_belt_mass_kg,

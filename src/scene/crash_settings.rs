@@ -64,21 +64,28 @@ pub struct CrashSettings {
     /// estimate: fast against the occupant's forward motion (a few mm/ms).
     pub strap_speed_mm_per_ms: f64,
     /// Belt tightening before the pulse (ms): occupant and booster held at their settled
-    /// poses, contact and ring friction off, the retractor pulling `tighten_pull_kn`, the
+    /// poses, ring friction off, the retractor pulling `tighten_pull_kn`, the
     /// webbing damped; takes up what the routed belt still holds loose (curls a sweep left
-    /// against friction) as a tester works the belt snug. estimate: 30 ms; the damped
-    /// webbing creeps in at about 1 mm/ms, so a belt with more than about 20 mm of slack is
-    /// not at the pull when it ends (measured on the pilot; flagged `belt-slack-at-start`).
+    /// against friction) as a tester works the belt snug. The belt is form-found meanwhile
+    /// (every element reset to carry the pull where it lies, `Belt::form_tension_kn`): it
+    /// draws taut over the occupant at one tension instead of creeping its slack to the
+    /// retractor against its own damping (about 1 mm/ms, which left 48 of 59 pilot crashes
+    /// slack after 30 ms). estimate: 40 ms, a few transverse wave transits of the longest
+    /// span (sqrt(T / rho) is about 16 mm/ms at 60 N on the scaled webbing); on the pilot
+    /// 30 / 40 / 60 ms leave 22 / 14 / 6 of 60 runs still drawing webbing in at the end.
     pub tighten_ms: f64,
     /// Retractor pull while tightening (kN). estimate: 60 N, the order of the lap-belt
     /// installation tension of FMVSS 213 booster tests (unverified; facts.md has no figure).
     pub tighten_pull_kn: f64,
     /// Webbing mass damping while tightening (1/ms). estimate: quasi-static, as routing.
     pub tighten_damping_per_ms: f64,
-    /// A lap or shoulder span carrying less than this fraction of `tighten_pull_kn` when
-    /// tightening ends starts the crash slack (flag `belt-slack-at-start`). estimate: half
-    /// the pull; a snug frictionless belt carries all of it in every span.
-    pub slack_tension_fraction: f64,
+    /// The last part of tightening whose take-up says whether it finished (ms). estimate:
+    /// 5 ms, about the damping time of the webbing's slowest transverse mode.
+    pub slack_window_ms: f64,
+    /// Webbing still coming in over that window beyond this (mm) starts the crash slack
+    /// (flag `belt-slack-at-start`). estimate: 2 mm, a small fraction of the 20-40 mm of
+    /// belt stretch of a crash's peak loads.
+    pub slack_residual_mm: f64,
     /// Webbing the retractor pays out in the crash before it locks (mm). estimate: it locks
     /// at the pulse's onset (vehicle-sensitive locking; the paper's 50.8 mm of free payout
     /// is the routing step's); 0 leaves out the film-spool effect of a real retractor.
@@ -150,10 +157,11 @@ impl Default for CrashSettings {
             friction_guides: 0.1,
             seatback_depth_mm: 5.0,
             strap_speed_mm_per_ms: 10.0,
-            tighten_ms: 30.0,
+            tighten_ms: 40.0,
             tighten_pull_kn: 0.06,
             tighten_damping_per_ms: 0.2,
-            slack_tension_fraction: 0.5,
+            slack_window_ms: 5.0,
+            slack_residual_mm: 2.0,
             retractor_spool_out_mm: 0.0,
             chest_stiffness_kn_per_mm2: 0.1 / 150.0,
             chest_damping_kn_ms_per_mm2: 0.45 / 150.0,
@@ -216,7 +224,8 @@ impl CrashSettings {
             ("chest_zone_edge_deg", self.chest_zone_edge_deg),
             ("tighten_pull_kn", self.tighten_pull_kn),
             ("tighten_damping_per_ms", self.tighten_damping_per_ms),
-            ("slack_tension_fraction", self.slack_tension_fraction),
+            ("slack_window_ms", self.slack_window_ms),
+            ("slack_residual_mm", self.slack_residual_mm),
             (
                 "chest_damping_kn_ms_per_mm2",
                 self.chest_damping_kn_ms_per_mm2,

@@ -35,8 +35,8 @@ impl Artifact for Crashed {
             "channels": self.channels.iter().map(|c| format!("{} ({})", c.name, c.unit)).collect::<Vec<_>>(),
             "frames": self.frames.len(),
             "spans": self.spans,
-            "tightened_lap_kn": self.tightened_lap_kn,
-            "tightened_shoulder_kn": self.tightened_shoulder_kn,
+            "tighten_takeup_mm": self.tighten_takeup_mm,
+            "tighten_residual_mm": self.tighten_residual_mm,
             "retractor_payout_mm": self.retractor_payout_mm,
             "retractor_locked": self.retractor_locked,
             "added_belt_mass_kg": self.added_belt_mass_kg,
@@ -71,7 +71,7 @@ pub struct CrashStage;
 
 impl DomainStage for CrashStage {
     const NAME: &'static str = "crash";
-    const VERSION: u32 = 14;
+    const VERSION: u32 = 15;
     const DESCRIBE: &'static str = "step 6: FMVSS 213 frontal crash of the settled occupant, booster and routed belt (embedded solver)";
     const INPUTS: &'static [&'static str] =
         &["settled", "routed", "booster", "bench", "occupant", "pulse"];

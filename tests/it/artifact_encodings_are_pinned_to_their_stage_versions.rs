@@ -99,14 +99,14 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        14,
-        "b9d141dbe64de0cbb06fea0c2d0d6424a9c6b402ee7392d4847b5bb04c5db8d4",
+        15,
+        "bcf9869b9a69fe9dd70c16bb7ddda8cf0d7e5042b4500ed539818936d6db1996",
     ),
     (
         "metrics",
         "metrics",
-        14,
-        "9c7ccdb72d113d80f70af3ae848d41b04c4ff09aa7330808000809062aa17a27",
+        15,
+        "fca896e74dc61d72e41cb94223a19218042ca01a00cd093850ea7cbd21e58f28",
     ),
     (
         "pulse",

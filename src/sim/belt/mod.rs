@@ -123,6 +123,14 @@ pub struct Belt {
     /// energy the massless flow gives up beyond the retractor's work (capstan friction,
     /// remeshing).
     pub dissipated_flow_j: f64,
+    /// Form finding (quasi-static tightening): while set, after each flow every element's
+    /// unstretched length is reset to carry this tension (kN) at its current length, so the
+    /// belt draws taut over its obstacles at one tension without having to transport its
+    /// slack to the retractor. Webbing is not conserved meanwhile: the resets act as a
+    /// retractor at every element, their pull's work on the webbing taken in or paid out
+    /// booked in [`Belt::retractor_work_j`] and what the strain does not store in
+    /// [`Belt::dissipated_flow_j`].
+    pub form_tension_kn: Option<f64>,
     forces: Vec<Vec<V3>>,
     /// The dissipative share of `forces` (kN).
     dissipative: Vec<Vec<V3>>,
@@ -191,6 +199,7 @@ impl Belt {
             external_force_kn: V3::zeros(),
             dissipated_nodes_j: 0.0,
             dissipated_flow_j: 0.0,
+            form_tension_kn: None,
             zone_depth_mm: vec![0.0; obstacles_len],
             forces,
             dissipative: Vec::new(),
@@ -453,12 +462,75 @@ impl Belt {
     pub fn pretension(&mut self, tension_kn: f64) {
         let e = self.params.law.strain_at(tension_kn);
         for k in 0..self.spans.len() {
-            let path = self.span_path(k);
+            let (a, b) = (self.points[k].position_mm, self.points[k + 1].position_mm);
             let s = &mut self.spans[k];
-            for (j, l0) in s.l0.iter_mut().enumerate() {
-                *l0 = (path[j + 1] - path[j]).norm() / (1.0 + e);
+            let n = s.nodes.len();
+            for j in 0..s.l0.len() {
+                let from = if j == 0 { a } else { s.nodes[j - 1] };
+                let to = if j == n { b } else { s.nodes[j] };
+                s.l0[j] = (to - from).norm().max(1e-6) / (1.0 + e);
             }
         }
+    }
+
+    /// One form-finding reset ([`Belt::form_tension_kn`]): every element's unstretched
+    /// length set to carry `t` at its current length. An interior element that would come
+    /// out shorter than the stable step admits is merged into its shorter neighbour (the
+    /// node between them removed) unless that one would come out longer than a split
+    /// leaves, so a span can shorten as far as it must without growing stiffer; end
+    /// elements are left to the remesh at their points, and a span of one node keeps at
+    /// least the admitted length (left slack for its ends to straighten). The resets are a
+    /// retractor at every element: their pull does `t` times the webbing taken in, booked as
+    /// the retractor's work, which reaches the nodes through the element forces; the kinetic
+    /// energy that merged nodes and changed node masses give up or take is booked with the
+    /// flow's.
+    fn form(&mut self, t: f64) {
+        let floor = MERGE_BELOW * self.params.element_length_mm;
+        let (webbing, ke) = (self.webbing_mm(), self.kinetic_energy_j());
+        let stored = self.stored_elastic_energy_j();
+        // a span of at most one node keeps at least the admitted length
+        let short: Vec<(usize, Vec<f64>)> = (self.spans.iter().enumerate())
+            .filter(|(_, s)| s.nodes.len() <= 1)
+            .map(|(k, s)| (k, s.l0.clone()))
+            .collect();
+        self.pretension(t);
+        for (k, old) in short {
+            for (l0, was) in self.spans[k].l0.iter_mut().zip(old) {
+                *l0 = l0.max(floor.min(was));
+            }
+        }
+        for s in &mut self.spans {
+            // interior elements (a node at each end), last to first: merged into the
+            // shorter neighbour unless that makes one longer than a split would leave
+            let mut j = s.l0.len().saturating_sub(2);
+            while j >= 1 && s.nodes.len() > 1 {
+                if s.l0[j] < floor {
+                    let next = s.l0.get(j + 1).copied().unwrap_or(f64::INFINITY);
+                    let o = if s.l0[j - 1] <= next { j - 1 } else { j + 1 };
+                    if s.l0[j] + s.l0[o] <= SPLIT_ABOVE * self.params.element_length_mm {
+                        // the node between them goes
+                        let node = j.min(o);
+                        s.l0[node] += s.l0[node + 1];
+                        s.l0.remove(node + 1);
+                        s.tension.remove(node + 1);
+                        s.nodes.remove(node);
+                        s.velocities.remove(node);
+                        s.contact.remove(node);
+                    } else {
+                        s.l0[j] = floor;
+                    }
+                }
+                j = j.min(s.l0.len() - 1) - 1;
+            }
+        }
+        let pull = t * (webbing - self.webbing_mm());
+        self.retractor_work_j += pull;
+        // the pull reaches the nodes through the element forces the step integrates at the
+        // held tension (an element stretched by only t / EA goes slack within a step, so
+        // its strain does not carry that work): neither the pull nor the strain the resets
+        // store is the flow's dissipation, which `flow` would book them as
+        let stored_change = self.stored_elastic_energy_j() - stored;
+        self.dissipated_flow_j += ke - self.kinetic_energy_j() + stored_change - pull;
     }
 
     /// Unstretched webbing between the first and the last point (mm).
@@ -675,6 +747,9 @@ impl Belt {
                 }
                 _ => {}
             }
+        }
+        if let Some(t) = self.form_tension_kn {
+            self.form(t);
         }
         self.broad.update(
             &self.obstacles,
