@@ -5,7 +5,7 @@
 use thiserror::Error;
 
 use super::bench::Bench;
-use super::build::Booster;
+use super::build::{Booster, Meshed};
 use super::materials::{MaterialLaw, Section};
 use super::mesh::Mesh;
 use crate::export::keyword::{Deck, KeywordError};
@@ -38,10 +38,10 @@ fn curve_id(material_id: u32) -> u32 {
 /// The LS-DYNA deck of the bench and the booster: nodes, solids, shells, parts, sections,
 /// materials with their curves, the fixed bench faces, the cushion-seatback nodal rigid body,
 /// the ISOFIX nodal rigid body, the wide guide parts and a node set of the slipring points.
-pub fn booster_deck(b: &Booster, bench: &Bench, title: &str) -> Result<String, ExportError> {
+pub fn booster_deck(b: &Meshed, bench: &Bench, title: &str) -> Result<String, ExportError> {
     let mut d = Deck::new(title);
     write_bench(&mut d, bench);
-    write_booster(&mut d, b);
+    write_booster(&mut d, &b.booster, &b.mesh);
     Ok(d.try_finish()?)
 }
 
@@ -62,7 +62,7 @@ pub fn wide_guide_part_ids(b: &Booster) -> Vec<u32> {
     if !(rigid && shell) {
         return Vec::new();
     }
-    let base = b.mesh.parts.iter().map(|p| p.id).min().unwrap_or(1);
+    let base = b.parts.iter().map(|p| p.id).min().unwrap_or(1);
     (0..b.guides.wide_parts.len() as u32)
         .map(|k| base + WIDE_PART_OFFSET + k)
         .collect()
@@ -112,9 +112,9 @@ fn write_bench(d: &mut Deck, bench: &Bench) {
     d.boundary_spc_set(mid, [true; 6]);
 }
 
-fn write_booster(d: &mut Deck, b: &Booster) {
+fn write_booster(d: &mut Deck, b: &Booster, mesh: &Mesh) {
     d.comment("parametric booster (Methods, Simplified Booster Generation)");
-    write_mesh(d, &b.mesh);
+    write_mesh(d, mesh);
     for s in &b.materials.sections {
         match s {
             Section::Solid { id, elform } => d.section_solid(*id, *elform),
@@ -176,8 +176,8 @@ fn write_booster(d: &mut Deck, b: &Booster) {
             }
         }
     }
-    let base = b.mesh.parts.iter().map(|p| p.id).min().unwrap_or(1);
-    let first_node = b.mesh.nodes.first().map(|n| n.id).unwrap_or(1);
+    let base = mesh.parts.iter().map(|p| p.id).min().unwrap_or(1);
+    let first_node = mesh.nodes.first().map(|n| n.id).unwrap_or(1);
     if let Some(j) = &b.joint {
         d.comment("cushion-seatback joint: constrained nodal rigid body of the interface nodes");
         d.set_node_list(base + JOINT_OFFSET, &j.node_ids);
@@ -231,7 +231,7 @@ fn write_booster(d: &mut Deck, b: &Booster) {
 
 /// Legacy VTK grid of the booster mesh (hexahedra and cover quads) and, optionally, the
 /// bench; cell data `part_id`.
-pub fn booster_vtk(b: &Booster, bench: Option<&Bench>) -> Result<String, ExportError> {
+pub fn booster_vtk(b: &Meshed, bench: Option<&Bench>) -> Result<String, ExportError> {
     let mut meshes = vec![&b.mesh];
     if let Some(bench) = bench {
         meshes.push(&bench.mesh);

@@ -23,7 +23,9 @@ pub mod spec;
 pub use bench::{Bench, BenchSeat, FoamBlock, SeatBlocks, build_bench};
 pub use bench_settings::{AnchorPair, BenchSettings, FoamLaw, Retractor};
 pub use body::MeshStats;
-pub use build::{Booster, ContactSurfaces, build, check};
+pub use build::{
+    BodyMoments, Booster, ContactSurfaces, MeshCounts, Meshed, build, build_meshed, check,
+};
 pub use error::{BoosterError, Check, Rejection, SettingsError, SpecError};
 pub use estimates::BoosterSettings;
 pub use guides::{Attachment, GuideName, Guides, Slipring, WideGuidePart};

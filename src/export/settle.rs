@@ -377,7 +377,7 @@ pub fn settle_deck(
     d.set_node_list(SETTLE_HEAD_NODE_SET, &PIPER_HEAD_CS_NODES);
 
     // -- booster and bench sets (from the booster deck)
-    let mut booster_parts: Vec<u32> = booster.mesh.parts.iter().map(|p| p.id).collect();
+    let mut booster_parts: Vec<u32> = booster.parts.iter().map(|p| p.id).collect();
     booster_parts.extend(wide_guide_part_ids(booster));
     let bench_parts: Vec<u32> = bench.part_ids.clone();
     d.comment("booster parts (mesh and wide lap guides) and bench parts of the booster deck");

@@ -757,23 +757,17 @@ fn attachment_strap(r: &crate::booster::Slipring) -> f64 {
     }
 }
 
-/// Centroid of booster mesh nodes by id (built frame), if any.
+/// Centroid of booster mesh nodes by id (built frame), if any: the nodes a guide is tied
+/// to, kept in `Booster::guide_nodes`.
 fn centroid(b: &Booster, ids: &[u32]) -> Option<V3> {
     if ids.is_empty() {
         return None;
     }
-    let first = b.mesh.nodes.first().map(|n| n.id).unwrap_or(0);
     let mut sum = V3::zeros();
     let mut n = 0.0;
     for id in ids {
-        let k = id.checked_sub(first)? as usize;
-        let node = b
-            .mesh
-            .nodes
-            .get(k)
-            .filter(|nd| nd.id == *id)
-            .or_else(|| b.mesh.nodes.iter().find(|nd| nd.id == *id))?;
-        sum += v3(node.xyz_mm);
+        let k = b.guide_nodes.binary_search_by_key(id, |nd| nd.id).ok()?;
+        sum += v3(b.guide_nodes[k].xyz_mm);
         n += 1.0;
     }
     Some(sum / n)

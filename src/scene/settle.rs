@@ -7,8 +7,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::booster::{BenchSeat, Booster};
+use crate::geom::inertia_from_second_moment;
 use crate::geom::na::{Q, V3, quat_arr, v3};
-use crate::geom::{hexahedra_moments, inertia_from_second_moment};
 use crate::occupant::landmarks::LandmarkId;
 use crate::occupant::position::RigidTransform;
 use crate::occupant::{LandmarkPoint, OccupantModel, Placement, Pose, SeatGeometry, SegmentId};
@@ -20,6 +20,7 @@ use crate::sim::{
     BodyHandle, Collider, ColliderShape, Friction, IntegrationParameters, Joint, MassProperties,
     Penalty, RevoluteJoint, RigidBody, RotationalSpring, SimError, World,
 };
+use nalgebra::Matrix3;
 
 /// Collider group bit of the booster's contact nodes.
 pub const BOOSTER_GROUP: u32 = 2;
@@ -143,21 +144,15 @@ fn friction(f: &FrictionSettings, s: &SettleSettings) -> Friction {
     }
 }
 
-/// The booster's mass properties from its hexahedral mesh, scaled to its mass.
+/// The booster's mass properties from its hexahedral mesh's volume moments, scaled to its
+/// mass.
 fn booster_mass(booster: &Booster) -> MassProperties {
-    let hexes = booster.mesh.solids.iter().map(|e| {
-        e.nodes.map(|id| {
-            v3(booster
-                .mesh
-                .node_xyz(id)
-                .expect("mesh solids name mesh nodes"))
-        })
-    });
-    let (vol, com, second) = hexahedra_moments(hexes);
-    let density = booster.mass_kg / vol;
+    let m = &booster.moments;
+    let second = Matrix3::from_fn(|r, c| m.second_moment_mm5[r][c]);
+    let density = booster.mass_kg / m.volume_mm3;
     MassProperties {
         mass_kg: booster.mass_kg,
-        com_local_mm: com,
+        com_local_mm: v3(m.centroid_mm),
         inertia_kg_mm2: inertia_from_second_moment(&second, density),
     }
 }

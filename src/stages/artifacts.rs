@@ -72,15 +72,15 @@ impl Artifact for Bench {
 impl Artifact for Booster {
     const TYPE: &'static str = "booster";
     fn show(&self) -> serde_json::Value {
-        // The mesh is large: the summary, not every node.
+        // The summary (the mesh is not stored; `dag export` regenerates it).
         serde_json::json!({
             "spec": self.spec,
             "mass_kg": self.mass_kg,
             "volume_mm3": self.volume_mm3,
-            "nodes": self.mesh.nodes.len(),
-            "solids": self.mesh.solids.len(),
-            "shells": self.mesh.shells.len(),
-            "parts": self.mesh.parts,
+            "nodes": self.mesh_counts.nodes,
+            "solids": self.mesh_counts.solids,
+            "shells": self.mesh_counts.shells,
+            "parts": self.parts,
             "guides": self.guides,
             "isofix": self.isofix,
             "profile": self.profile,

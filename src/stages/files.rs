@@ -2,7 +2,7 @@
 //! produces which file.
 use super::artifacts::Positioned;
 use crate::booster::export::{bench_deck, bench_vtk, booster_deck, booster_vtk, profile_svg};
-use crate::booster::{Bench, Booster};
+use crate::booster::{Bench, Booster, Meshed};
 use crate::engine::stage::StageError;
 use crate::occupant::OccupantModel;
 use crate::occupant::export::{svg_placement, transform_deck, vtk};
@@ -29,7 +29,7 @@ pub fn write_bench(node: &str, bench: &Bench, dir: &Path) -> Result<Vec<PathBuf>
 /// Booster: deck of booster and bench, VTK of both meshes, SVG profile (Figs. 4 and 7).
 pub fn write_booster(
     node: &str,
-    b: &Booster,
+    b: &Meshed,
     bench: &Bench,
     dir: &Path,
 ) -> Result<Vec<PathBuf>, StageError> {
@@ -37,7 +37,7 @@ pub fn write_booster(
     let deck = booster_deck(b, bench, &format!("dag {node}"))
         .map_err(|e| StageError::msg(e.to_string()))?;
     let vtk = booster_vtk(b, Some(bench)).map_err(|e| StageError::msg(e.to_string()))?;
-    let svg = profile_svg(b, bench);
+    let svg = profile_svg(&b.booster, bench);
     Ok(vec![
         write(dir, format!("{s}.k"), &deck)?,
         write(dir, format!("{s}.vtk"), &vtk)?,

@@ -57,13 +57,13 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "booster",
         "booster",
-        2,
-        "3e86e4bbc8407f70458ab68ce18e07fcfe873c4332907f8c4750bf3a31bbd1a7",
+        3,
+        "7016d6339104130e7bd8b4c53e19817ccd0ab29278a03d84d2933e154549c2b0",
     ),
     (
         "booster",
         "booster",
-        2,
+        3,
         "6541d6fb163ae1acb6eeef0724901af0da9d7cd6d09ad85ca7b69327cdfb105f",
     ),
     (

@@ -42,8 +42,9 @@ fn booster_and_bench_decks_parse_clean() {
     let s = BoosterSettings::default();
     let dir = tempfile::tempdir().unwrap();
     for (k, spec) in variants().iter().enumerate() {
-        let b = build(spec, &bench, &s).unwrap();
-        let text = booster_deck(&b, &bench, "booster test").unwrap();
+        let m = build_meshed(spec, &bench, &s).unwrap();
+        let b = &m.booster;
+        let text = booster_deck(&m, &bench, "booster test").unwrap();
         let path = dir.path().join(format!("booster{k}.k"));
         std::fs::write(&path, &text).unwrap();
         let deck = parse_deck(&path).unwrap();
@@ -71,7 +72,7 @@ fn booster_and_bench_decks_parse_clean() {
             + if b.isofix.is_some() { 2 } else { 0 };
         assert_eq!(
             nodes,
-            b.mesh.nodes.len() + bench.mesh.nodes.len() + guide_nodes,
+            m.mesh.nodes.len() + bench.mesh.nodes.len() + guide_nodes,
             "variant {k}"
         );
         let solids = deck
@@ -82,6 +83,6 @@ fn booster_and_bench_decks_parse_clean() {
             .as_int()
             .unwrap()
             .len();
-        assert_eq!(solids, b.mesh.solids.len() + bench.mesh.solids.len());
+        assert_eq!(solids, m.mesh.solids.len() + bench.mesh.solids.len());
     }
 }

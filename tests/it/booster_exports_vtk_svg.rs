@@ -9,7 +9,7 @@ use dag::testkit;
 #[test]
 fn vtk_counts_match_the_meshes() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
-    let b = build(
+    let b = build_meshed(
         &testkit::reference_spec(),
         &bench,
         &BoosterSettings::default(),

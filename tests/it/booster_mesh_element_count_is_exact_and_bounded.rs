@@ -4,7 +4,7 @@
 //! every count lies below the load-time bound for the largest Table II booster.
 use dag::booster::body::check_element_count;
 use dag::booster::{
-    BenchSettings, BoosterError, BoosterSettings, build, build_bench, build_profile,
+    BenchSettings, BoosterError, BoosterSettings, build_bench, build_meshed, build_profile,
 };
 use dag::testkit::demo_specs;
 
@@ -15,7 +15,7 @@ fn mesh_element_count_is_exact_and_bounded() {
     let bound = s.mesh_elements_bound();
     let mut checked = 0;
     for spec in demo_specs(7, 60) {
-        let Ok(b) = build(&spec, &bench, &s) else {
+        let Ok(b) = build_meshed(&spec, &bench, &s) else {
             continue; // a fit-check rejection: nothing meshed
         };
         let n = b.mesh.solids.len() as u64;

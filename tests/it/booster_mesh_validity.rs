@@ -45,7 +45,7 @@ struct Report {
 /// Face record: sorted node key, solid index, local face index.
 type FaceRec = ([u32; 4], u32, u8);
 
-fn check(b: &Booster, topology: bool) -> Report {
+fn check(b: &Meshed, topology: bool) -> Report {
     let m = &b.mesh;
     assert!(
         m.nodes.windows(2).all(|w| w[0].id < w[1].id),
@@ -63,7 +63,7 @@ fn check(b: &Booster, topology: bool) -> Report {
         eids.windows(2).all(|w| w[0] < w[1]),
         "duplicate element ids"
     );
-    let full = b.spec.booster_type == BoosterType::Full;
+    let full = b.booster.spec.booster_type == BoosterType::Full;
     assert_eq!(m.parts.len(), if full { 6 } else { 3 });
 
     let mut max_edge = 0.0f64;
@@ -199,9 +199,9 @@ fn two_hundred_generated_designs_mesh_validly() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
     let settings = BoosterSettings::default();
     let specs = testkit::demo_specs(2024, 240);
-    let built: Vec<Booster> = specs
+    let built: Vec<Meshed> = specs
         .par_iter()
-        .filter_map(|s| build(s, &bench, &settings).ok())
+        .filter_map(|s| build_meshed(s, &bench, &settings).ok())
         .collect();
     let built = &built[..200.min(built.len())];
     assert_eq!(
@@ -212,7 +212,7 @@ fn two_hundred_generated_designs_mesh_validly() {
     assert!(
         built
             .iter()
-            .any(|b| b.spec.booster_type == BoosterType::Backless)
+            .any(|b| b.booster.spec.booster_type == BoosterType::Backless)
     );
     // Geometry checks on all 200; the (debug-build expensive) topology checks on every 20th.
     let reports: Vec<Report> = built
@@ -235,7 +235,7 @@ fn two_hundred_generated_designs_mesh_validly() {
     // designs fall inside the recorded range (94% observed: 188) and none exceeds it by more than 50%.
     let inside = built
         .iter()
-        .filter(|b| (0.25..=11.32).contains(&b.mass_kg))
+        .filter(|b| (0.25..=11.32).contains(&b.booster.mass_kg))
         .count();
     assert!(
         inside >= 180,
@@ -244,6 +244,6 @@ fn two_hundred_generated_designs_mesh_validly() {
     assert!(
         built
             .iter()
-            .all(|b| b.mass_kg >= 0.25 && b.mass_kg <= 1.5 * 11.32)
+            .all(|b| b.booster.mass_kg >= 0.25 && b.booster.mass_kg <= 1.5 * 11.32)
     );
 }

@@ -9,7 +9,7 @@ use crate::belt_fixture;
 use crate::export_belt_deck_accepted_by_dynars::oracle_errors;
 use crate::readers::deck::field;
 use dag::booster::export::booster_deck;
-use dag::booster::{BenchSettings, BoosterSettings, build, build_bench};
+use dag::booster::{BenchSettings, BoosterSettings, build_bench, build_meshed};
 use dag::crash::{G_MM_PER_MS2, Pulse};
 use dag::export::belt_deck::belt_deck;
 use dag::export::crash_deck::{CrashDeckInput, CrashDeckSettings, CrashIds, crash_deck};
@@ -57,12 +57,13 @@ fn curve(deck: &dynars::deck::Deck, lcid: u32) -> Vec<[f64; 2]> {
 #[test]
 fn crash_deck_parses_clean_and_reads_back_the_pulse() {
     let bench = build_bench(&BenchSettings::default()).unwrap();
-    let booster = build(
+    let meshed = build_meshed(
         &dag::testkit::reference_spec(),
         &bench,
         &BoosterSettings::default(),
     )
     .unwrap();
+    let booster = meshed.booster.clone();
     let occ = OccupantSettings::default();
     let model = OccupantModel::build(&occ).unwrap();
     let seat = seat_geometry(&booster, &bench, 19.0);
@@ -83,7 +84,7 @@ fn crash_deck_parses_clean_and_reads_back_the_pulse() {
     );
     write(
         "booster.k",
-        &booster_deck(&booster, &bench, "booster").unwrap(),
+        &booster_deck(&meshed, &bench, "booster").unwrap(),
     );
     let belt = belt_deck(
         &belt_fixture::routed(),

@@ -6,6 +6,7 @@ mod belt_fixture;
 mod block_fixture;
 mod booster_checks_reject_with_named_check;
 mod booster_deck_accepted_by_dynars;
+mod booster_export_regenerates_the_stored_boosters_mesh;
 mod booster_exports_vtk_svg;
 mod booster_guides_follow_table_a6;
 mod booster_mesh_element_count_is_exact_and_bounded;

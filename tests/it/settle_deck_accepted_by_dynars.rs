@@ -8,6 +8,7 @@ use crate::readers;
 use crate::readers::deck::field;
 use crate::settle_fixture::fixture;
 use dag::booster::export::booster_deck;
+use dag::booster::{BoosterSettings, build_meshed};
 use dag::export::keyword::Deck;
 use dag::export::settle::*;
 use dag::occupant::export::transform_deck;
@@ -51,7 +52,12 @@ fn settle_deck_parses_clean_and_reads_back_the_settings() {
     );
     write(
         "booster.k",
-        &booster_deck(&f.booster, &f.bench, "booster").unwrap(),
+        &booster_deck(
+            &build_meshed(&f.booster.spec, &f.bench, &BoosterSettings::default()).unwrap(),
+            &f.bench,
+            "booster",
+        )
+        .unwrap(),
     );
     let axis = f.seat.seatback_frame.axis_xz;
     let text = settle_deck(
