@@ -12,6 +12,10 @@
 //!    /proc/self/clear_refs) is printed. Targets < 3 s, < 1 GB.
 //! 5. `command_cold_701`: cold run of the `command` study (`touch out`) scaled to 100
 //!    designs; per-node overhead = median / 701 (Snakemake: 57 ms/job).
+//! 6. `store/blob_put_*` / `store/blob_get_*`: a blob put (envelope, zstd when it pays,
+//!    atomic write without fsync) and a verified get of the reference booster artifact as
+//!    stored (no mesh) and of its hexahedral mesh (what the store used to hold per booster);
+//!    the on-disk sizes are printed.
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
 use dag::engine::schedule::{Outcome, Quiet, RunOptions, RunReport};
 use dag::engine::status::{counts, plan};
@@ -316,8 +320,54 @@ fn command_cold(c: &mut Criterion) {
     }
 }
 
+/// Blob put and get of two real payloads: the stored booster artifact and its mesh.
+fn blobs(c: &mut Criterion) {
+    use dag::booster::{BenchSettings, BoosterSettings, build_bench, build_meshed};
+    use dag::engine::Digest;
+    use dag::engine::store::blobs::{Blobs, Durability};
+    let bench = build_bench(&BenchSettings::default()).unwrap();
+    let m = build_meshed(
+        &dag::testkit::reference_spec(),
+        &bench,
+        &BoosterSettings::default(),
+    )
+    .unwrap();
+    let payloads = [
+        ("booster", dag::engine::codec::encode(&m.booster)),
+        ("mesh", dag::engine::codec::encode(&m.mesh)),
+    ];
+    let dir = tempdir();
+    std::fs::create_dir_all(dir.path().join("tmp")).unwrap();
+    let b = Blobs::with_durability(dir.path(), Durability::Off);
+    let mut g = c.benchmark_group("store");
+    g.sample_size(20)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(3));
+    for (name, p) in &payloads {
+        let d = Digest::of(p);
+        b.put(p, &d).unwrap();
+        let on_disk = std::fs::metadata(b.path(&d)).unwrap().len();
+        eprintln!(
+            "store/{name}: payload {} bytes, blob file {on_disk} bytes ({:.1}x)",
+            p.len(),
+            p.len() as f64 / on_disk as f64
+        );
+        g.bench_function(format!("blob_put_{name}"), |bn| {
+            bn.iter(|| {
+                b.remove(&d).unwrap();
+                b.put(black_box(p), &d).unwrap();
+            })
+        });
+        g.bench_function(format!("blob_get_{name}"), |bn| {
+            bn.iter(|| black_box(b.get(&d).unwrap()))
+        });
+    }
+    g.finish();
+}
+
 criterion_group!(
     benches,
+    blobs,
     cold_run,
     noop_rerun,
     one_change,

@@ -2,6 +2,12 @@
 //! an [`Executor`] as soon as their inputs' digests are known, keeps going past failures,
 //! stops cleanly on interrupt, and records every completed node before reporting it.
 //!
+//! Durability: the results that have come back when the scheduler looks form a group; one
+//! [`Blobs::sync_batch`] makes the group's blobs durable, and only then are their records
+//! appended (so a record never names a blob a power cut could lose; a SIGKILL loses
+//! nothing that was appended). The slower the sync, the more results wait for the next one,
+//! so the number of syncs adapts to what the disk can take.
+//!
 //! It is the only writer of the action log: executors report what a job produced (outputs,
 //! log, timings, where it ran) and the scheduler turns that into the [`ActionRecord`].
 //!
@@ -349,28 +355,84 @@ impl<'a> Scheduler<'a> {
         }
     }
 
-    /// Resolves what is ready, waits for a result, repeats until nothing runs.
+    /// Resolves what is ready, waits for results, repeats until nothing runs. The results
+    /// that are in when one arrives form a group: their blobs are made durable with one sync
+    /// before any of their records is appended (see [`Scheduler::sync_group`]).
     fn drive(&mut self) {
         loop {
             self.resolve_ready();
             if self.running == 0 {
                 break;
             }
-            let Some(res) = self.wait() else { break };
-            self.running -= 1;
-            match res {
-                JobResult::Done { job, done } => self.on_done(job, done),
-                JobResult::Failed {
-                    job,
-                    error,
-                    log_tail,
-                } => self.on_failed(job, error, log_tail),
-                JobResult::InputCorrupt {
-                    job,
-                    digest,
-                    detail,
-                } => self.on_input_corrupt(job, digest, detail),
+            let Some(first) = self.wait() else { break };
+            let mut group = vec![first];
+            let mut exec_lost = false;
+            // Only while jobs are out: an executor is never asked for more than it holds.
+            while group.len() < self.running {
+                match self.exec.next(Duration::ZERO) {
+                    Ok(Some(r)) => group.push(r),
+                    Ok(None) => break,
+                    Err(e) => {
+                        self.log_errors.push(e.to_string());
+                        exec_lost = true;
+                        break;
+                    }
+                }
             }
+            self.running -= group.len();
+            let synced = self.sync_group(&group);
+            for res in group {
+                self.on_result(res, &synced);
+            }
+            if exec_lost {
+                break;
+            }
+        }
+    }
+
+    /// Makes the blobs of a group of results durable (one [`Blobs::sync_batch`]); `Err`
+    /// is the failure, which fails every finished job of the group (no record may name a
+    /// blob that is not durable) and stops the run.
+    fn sync_group(&mut self, group: &[JobResult]) -> Result<(), String> {
+        let Some(b) = &self.blobs else {
+            return Ok(());
+        };
+        let digests: Vec<Digest> = group
+            .iter()
+            .filter_map(|r| match r {
+                JobResult::Done { done, .. } => Some(done),
+                _ => None,
+            })
+            .flat_map(|d| {
+                let blobs = d.outputs.iter().filter(|p| p.inline.is_none());
+                blobs.map(|p| p.digest).chain(d.log)
+            })
+            .collect();
+        b.sync_batch(&digests).map_err(|e| {
+            let e = format!("cannot make its result durable (sync of the store's blobs): {e}");
+            self.log_errors.push(e.clone());
+            self.store_broken = true;
+            e
+        })
+    }
+
+    /// One result of a group whose blobs were synced (or failed to be).
+    fn on_result(&mut self, res: JobResult, synced: &Result<(), String>) {
+        match res {
+            JobResult::Done { job, done } => match synced {
+                Ok(()) => self.on_done(job, done),
+                Err(e) => self.fail_with_parked(job, e.clone()),
+            },
+            JobResult::Failed {
+                job,
+                error,
+                log_tail,
+            } => self.on_failed(job, error, log_tail),
+            JobResult::InputCorrupt {
+                job,
+                digest,
+                detail,
+            } => self.on_input_corrupt(job, digest, detail),
         }
     }
 

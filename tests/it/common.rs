@@ -151,6 +151,15 @@ pub fn set(items: &[&str]) -> BTreeSet<String> {
     items.iter().map(|s| s.to_string()).collect()
 }
 
+/// Flips the lowest bit of byte `at` of a blob file, or of its last byte when the file is
+/// shorter (a compressed blob of a repetitive payload is a few hundred bytes): either way a
+/// byte of the envelope's body, which every read must then refuse.
+pub fn flip_blob_byte(file: &Path, at: usize) {
+    let len = std::fs::metadata(file).expect("blob file").len() as usize;
+    assert!(len > 38, "{} is not a blob envelope", file.display());
+    flip_byte(file, at.min(len - 1));
+}
+
 /// Flips the lowest bit of byte `at` of a file.
 pub fn flip_byte(file: &Path, at: usize) {
     let mut b = std::fs::read(file).expect("read for flip");

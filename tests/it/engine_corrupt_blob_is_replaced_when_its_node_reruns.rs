@@ -3,7 +3,7 @@
 //! a blob's place is replaced once instead of making the node execute on every run, and
 //! `run` and `status` notice a corrupt result that nothing downstream reads.
 use crate::common;
-use common::{Env, flip_byte, set};
+use common::{Env, flip_blob_byte, set};
 use std::path::PathBuf;
 
 const GRAPH: &str = r#"
@@ -32,7 +32,7 @@ fn forced_rerun_replaces_a_corrupt_blob() {
     let env = Env::new(GRAPH);
     assert_eq!(env.run_ok(), set(&["big"]));
     let blob = blob_of(&env);
-    flip_byte(&blob, 5000);
+    flip_blob_byte(&blob, 5000);
     let (code, v) = env.run_json(&["--force", "big"]);
     assert_eq!(code, 0, "{v:#}");
     assert_eq!(common::executed(&v), set(&["big"]));
@@ -46,7 +46,7 @@ fn run_and_status_notice_a_corrupt_requested_result() {
     let env = Env::new(GRAPH);
     assert_eq!(env.run_ok(), set(&["big"]));
     let blob = blob_of(&env);
-    flip_byte(&blob, 100);
+    flip_blob_byte(&blob, 100);
     let st = env.status();
     let dirty = st["dirty"].to_string();
     assert!(

@@ -4,7 +4,7 @@
 //! (naming the node and the offset), the next writer repairs the log, and only the node
 //! whose frame it hit is recomputed.
 use crate::common;
-use common::{Env, flip_byte, set};
+use common::{Env, flip_blob_byte, flip_byte, set};
 use std::path::PathBuf;
 
 fn graph(tag: &str) -> String {
@@ -49,7 +49,8 @@ fn flipped_blob_byte_is_found_by_verify_and_only_its_node_reruns() {
 
     // (a) Flip a payload byte: verify names the node, exits 1, and drops the entry.
     let blob = blob_of(&env, "big");
-    flip_byte(&blob, 5000);
+    let intact = std::fs::read(&blob).unwrap();
+    flip_blob_byte(&blob, 5000);
     let out = env.dag(&["cache", "verify"]).output().unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{text}");
@@ -76,7 +77,7 @@ fn flipped_blob_byte_is_found_by_verify_and_only_its_node_reruns() {
     // (b) Flip again, without verify, and make the consumer rerun: reading the blob fails
     // its digest, so the producer is recomputed first, then the consumer executes.
     let blob = blob_of(&env, "big");
-    flip_byte(&blob, 9999);
+    flip_blob_byte(&blob, 9999);
     env.write(&graph("2"));
     let (code, v) = env.run_json(&[]);
     assert_eq!(code, 0, "{v:#}");
@@ -92,10 +93,7 @@ fn flipped_blob_byte_is_found_by_verify_and_only_its_node_reruns() {
         .to_string();
     assert!(why_big.starts_with("cache entry corrupt"), "{why_big}");
     // The recomputed blob is intact again.
-    assert_eq!(
-        std::fs::read(blob_of(&env, "big")).unwrap().len(),
-        38 + 10000
-    );
+    assert_eq!(std::fs::read(blob_of(&env, "big")).unwrap(), intact);
     assert!(env.run_ok().is_empty());
 }
 

@@ -2,7 +2,7 @@
 //! result) instead of running on bad bytes: the scheduler drops the producer's entry, reruns
 //! the producer, then the consumer, as with the local pool.
 use crate::common;
-use common::{Env, flip_byte, set};
+use common::{Env, flip_blob_byte, set};
 
 fn graph(tag: &str) -> String {
     format!(
@@ -29,7 +29,8 @@ fn process_executor_recomputes_the_producer_of_a_corrupt_input() {
     let x = env.explain("big");
     let hex = x["outputs"][0]["digest"].as_str().unwrap().to_string();
     let blob = env.store.join("blobs").join(&hex[..2]).join(&hex[2..]);
-    flip_byte(&blob, 9999);
+    let intact = std::fs::read(&blob).unwrap();
+    flip_blob_byte(&blob, 9999);
     env.write(&graph("2"));
     let (code, v) = env.run_json(&["--executor", "process"]);
     assert_eq!(code, 0, "{v:#}");
@@ -44,7 +45,7 @@ fn process_executor_recomputes_the_producer_of_a_corrupt_input() {
         .unwrap()
         .to_string();
     assert!(why_big.starts_with("cache entry corrupt"), "{why_big}");
-    assert_eq!(std::fs::read(&blob).unwrap().len(), 38 + 10000);
+    assert_eq!(std::fs::read(&blob).unwrap(), intact);
     assert!(
         env.dag(&["cache", "verify"])
             .output()

@@ -2,7 +2,7 @@
 //! leaves the file alone (it does not hold the store lock); `dag cache verify` drops it and
 //! the next run recomputes exactly its producer.
 use crate::common;
-use common::{Env, flip_byte, set};
+use common::{Env, flip_blob_byte, set};
 
 const GRAPH: &str = r#"
 [[node]]
@@ -20,7 +20,7 @@ fn show_reports_but_keeps_a_corrupt_blob() {
         .unwrap()
         .to_string();
     let blob = env.store.join("blobs").join(&hex[..2]).join(&hex[2..]);
-    flip_byte(&blob, 5000);
+    flip_blob_byte(&blob, 5000);
     let out = env.dag(&["show", "big"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(

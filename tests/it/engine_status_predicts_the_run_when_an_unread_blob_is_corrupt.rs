@@ -2,7 +2,7 @@
 //! corrupt: a corrupt output of a node whose consumers are all cached is not read by a run
 //! (the consumers' results are reused), so status reports every node fresh and the run
 //! executes nothing.
-use crate::common::{Env, executed, flip_byte, set};
+use crate::common::{Env, executed, flip_blob_byte, set};
 
 const GRAPH: &str = r#"
 [[node]]
@@ -27,7 +27,7 @@ fn blob_of(env: &Env, node: &str) -> std::path::PathBuf {
 fn status_predicts_the_run_when_an_unread_blob_is_corrupt() {
     let env = Env::new(GRAPH);
     assert_eq!(env.run_ok(), set(&["big", "count"]));
-    flip_byte(&blob_of(&env, "big"), 5000);
+    flip_blob_byte(&blob_of(&env, "big"), 5000);
     let st = env.status();
     assert_eq!(st["dirty"], serde_json::json!([]), "{st:#}");
     let (code, v) = env.run_json(&[]);

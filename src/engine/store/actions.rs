@@ -524,7 +524,22 @@ impl ActionLog {
             record: &rec,
         })
         .map_err(self.encode_err())?;
-        self.append(KIND_ACTION, &body)
+        self.append(KIND_ACTION, &body)?;
+        #[cfg(any(test, feature = "testkit"))]
+        super::blobs::trace(|| {
+            let mut line = format!("record {}", record.key.hex());
+            let blobs = record
+                .outputs
+                .iter()
+                .zip(inline)
+                .filter(|(_, i)| i.is_none());
+            for d in blobs.map(|(o, _)| o.digest).chain(record.log) {
+                line.push(' ');
+                line.push_str(&d.hex());
+            }
+            line
+        });
+        Ok(())
     }
 
     /// Drops a key (its entry or outputs were found corrupt).

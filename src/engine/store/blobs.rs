@@ -1,14 +1,35 @@
-//! Content-addressed blob files, sharded `blobs/ab/cdef…` by payload digest, in the envelope
-//! of [`crate::engine::codec`]. Every read verifies; a corrupt blob is reported, and removed
-//! when the reader holds the store lock. Writing a blob that already exists verifies the
-//! existing file and atomically replaces it when it is corrupt (or something else, such as
-//! a directory, stands in its place), so a recomputed result always repairs its blob.
+//! Content-addressed blob files, sharded by payload digest, in the envelope of
+//! [`crate::engine::codec`] (plain or zstd, self-describing).
+//!
+//! | on disk | what |
+//! |---|---|
+//! | `blobs/ab/cdef…` | one blob: the envelope of the payload whose BLAKE3 digest is `abcdef…` (hex) |
+//! | … format 1 (plain) | `DAGB` · 1 · digest · payload: payloads under 4 KiB ([`COMPRESS_MIN`]; none reach a blob file, smaller ones are inline in the log), or when zstd saves under 10 % |
+//! | … format 2 (zstd) | `DAGB` · 2 · digest · payload length · zstd frame (level 3): payloads of 4 KiB or more that zstd shrinks by 10 % or more (header included) |
+//! | `tmp/…` | a blob being written (renamed into place; swept when a writer opens the store) |
+//!
+//! The digest is that of the uncompressed payload in both formats, so compression changes no
+//! key, record or pack; every read verifies it after decompressing. A corrupt blob is
+//! reported, and removed when the reader holds the store lock. Writing a blob that already
+//! exists verifies the existing file and atomically replaces it when it is corrupt (or
+//! something else, such as a directory, stands in its place), so a recomputed result always
+//! repairs its blob.
+//!
+//! **Durability** ([`Durability`]): a record in the action log must never name a blob that is
+//! not on stable storage. A writer's store is [`Durability::Batched`]: blobs are written
+//! without fsync (by pool threads or `dag worker` processes on this host) and the scheduler,
+//! before it appends the records of a group of finished nodes, makes the group's blobs
+//! durable with one [`Blobs::sync_batch`] (Linux: one `syncfs(2)` of the store's file system,
+//! which also makes the log frames appended before it durable). [`Durability::PerBlob`]
+//! (fsync of file and directory per blob) is for a writer that cannot count on that sync, such
+//! as a worker on another host; `--no-fsync` is [`Durability::Off`].
 use super::atomic::write_atomic;
-use crate::engine::codec::{envelope, open_envelope};
+#[cfg(doc)]
+use crate::engine::codec::COMPRESS_MIN;
+use crate::engine::codec::{blob_envelope, open_envelope};
 use crate::engine::digest::Digest;
 use std::io;
 use std::path::{Path, PathBuf};
-
 /// Why a blob could not be read.
 #[derive(Debug, thiserror::Error)]
 pub enum BlobError {
@@ -22,23 +43,68 @@ pub enum BlobError {
     Io { digest: String, source: io::Error },
 }
 
+/// When blob writes reach stable storage (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Durability {
+    /// Each put fsyncs its file and its directory before it returns.
+    PerBlob,
+    /// Puts do not fsync; [`Blobs::sync_batch`] makes a group of blobs durable at once.
+    Batched,
+    /// Nothing is fsynced (`--no-fsync`).
+    Off,
+}
+
 /// The blob directory of a store (cheap to clone: paths and flags).
 #[derive(Debug, Clone)]
 pub struct Blobs {
     dir: PathBuf,
     tmp: PathBuf,
-    durable: bool,
+    durability: Durability,
     /// Only the lock holder removes a corrupt blob; readers (`show`, `export`) just report it.
     writer: bool,
 }
 
+/// Environment variable (testkit builds only): a file to which the store appends one line
+/// per durability event, `synced <digest>…` for a [`Blobs::sync_batch`] and `record <key>
+/// <output and log digests>…` for an appended action (see `ActionLog::put`), so a test can
+/// check the order.
+#[cfg(any(test, feature = "testkit"))]
+pub const TRACE_ENV: &str = "DAG_TRACE_DURABILITY";
+
+/// Appends `line` to the [`TRACE_ENV`] file, if one is set (testkit builds only).
+#[cfg(any(test, feature = "testkit"))]
+pub(crate) fn trace(line: impl FnOnce() -> String) {
+    if let Some(path) = std::env::var_os(TRACE_ENV) {
+        use std::io::Write;
+        if let Ok(mut f) = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+        {
+            let _ = writeln!(f, "{}", line());
+        }
+    }
+}
+
 impl Blobs {
-    /// The blobs of a store opened by its writer (corrupt blobs are removed when read).
+    /// The blobs of a store opened by its writer (corrupt blobs are removed when read);
+    /// `durable` fsyncs every put ([`Durability::PerBlob`]), as a worker that cannot count
+    /// on the scheduler's batch sync needs.
     pub fn new(root: &Path, durable: bool) -> Blobs {
+        let durability = if durable {
+            Durability::PerBlob
+        } else {
+            Durability::Off
+        };
+        Blobs::with_durability(root, durability)
+    }
+
+    /// The blobs of a store opened by its writer, with the given durability.
+    pub fn with_durability(root: &Path, durability: Durability) -> Blobs {
         Blobs {
             dir: root.join("blobs"),
             tmp: root.join("tmp"),
-            durable,
+            durability,
             writer: true,
         }
     }
@@ -51,9 +117,65 @@ impl Blobs {
         }
     }
 
-    /// Whether blob writes are fsynced.
+    /// Whether each put fsyncs its blob ([`Durability::PerBlob`]): what a worker writing
+    /// into this store must do itself. False for a [`Durability::Batched`] store, whose
+    /// scheduler syncs the blobs of its workers on this host with [`Blobs::sync_batch`].
     pub fn durable(&self) -> bool {
-        self.durable
+        self.durability == Durability::PerBlob
+    }
+
+    /// The durability of this store's blob writes.
+    pub fn durability(&self) -> Durability {
+        self.durability
+    }
+
+    /// Makes the blobs `digests` durable before records naming them are appended: nothing
+    /// for [`Durability::PerBlob`] (each put did) and [`Durability::Off`]; for
+    /// [`Durability::Batched`] one `syncfs(2)` of the store's file system on Linux, an
+    /// fsync of each blob file and each of their directories elsewhere. A blob that is
+    /// missing is skipped (the record's verification reports it).
+    pub fn sync_batch(&self, digests: &[Digest]) -> io::Result<()> {
+        if self.durability != Durability::Batched || digests.is_empty() {
+            return Ok(());
+        }
+        #[cfg(any(test, feature = "testkit"))]
+        trace(|| {
+            let mut line = "synced".to_string();
+            for d in digests {
+                line.push(' ');
+                line.push_str(&d.hex());
+            }
+            line
+        });
+        #[cfg(target_os = "linux")]
+        {
+            syncfs(&self.dir)
+        }
+        #[cfg(not(target_os = "linux"))]
+        {
+            self.sync_files(digests)
+        }
+    }
+
+    /// fsync of each blob file of `digests` and of each of their shard directories once.
+    #[cfg_attr(target_os = "linux", allow(dead_code))]
+    fn sync_files(&self, digests: &[Digest]) -> io::Result<()> {
+        let mut dirs = std::collections::BTreeSet::new();
+        for d in digests {
+            let path = self.path(d);
+            match std::fs::File::open(&path) {
+                Ok(f) => f.sync_all()?,
+                Err(e) if e.kind() == io::ErrorKind::NotFound => continue,
+                Err(e) => return Err(e),
+            }
+            if let Some(parent) = path.parent() {
+                dirs.insert(parent.to_path_buf());
+            }
+        }
+        for dir in dirs {
+            std::fs::File::open(dir)?.sync_all()?;
+        }
+        Ok(())
     }
 
     /// Path of the blob holding `d`.
@@ -78,7 +200,13 @@ impl Blobs {
             Err(e) if e.kind() == io::ErrorKind::NotFound => {}
             Err(e) => return Err(e),
         }
-        write_atomic(&self.tmp, &path, &envelope(payload, d), self.durable)
+        let bytes = blob_envelope(payload, d);
+        write_atomic(
+            &self.tmp,
+            &path,
+            &bytes,
+            self.durability == Durability::PerBlob,
+        )
     }
 
     /// Reads and verifies a payload; removes the file when it is corrupt.
@@ -141,6 +269,20 @@ impl Blobs {
     }
 }
 
+/// `syncfs(2)` of the file system holding `dir`: every dirty file and directory on it,
+/// the blob files, their renames and the log frames written so far, in one call.
+#[cfg(target_os = "linux")]
+fn syncfs(dir: &Path) -> io::Result<()> {
+    use std::os::fd::AsRawFd;
+    let d = std::fs::File::open(dir)?;
+    // SAFETY: `d` is an open descriptor for the duration of the call.
+    if unsafe { libc::syncfs(d.as_raw_fd()) } == 0 {
+        Ok(())
+    } else {
+        Err(io::Error::last_os_error())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -200,5 +342,47 @@ mod tests {
         assert!(matches!(r.get(&d), Err(BlobError::Corrupt { .. })));
         assert!(b.path(&d).exists());
         assert_eq!(b.list().len(), 1);
+    }
+
+    /// The batch sync of each mode: a no-op for per-blob and off; for batched the portable
+    /// path (fsync of each file and directory) skips a missing blob, and the syncfs path
+    /// fails on a store whose directory is gone.
+    #[test]
+    fn sync_batch_syncs_only_a_batched_store() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir_all(dir.path().join("tmp")).unwrap();
+        let d = Digest::of(b"payload");
+        let gone = Digest::of(b"never written");
+        for mode in [Durability::PerBlob, Durability::Batched, Durability::Off] {
+            let b = Blobs::with_durability(dir.path(), mode);
+            b.put(b"payload", &d).unwrap();
+            b.sync_batch(&[d, gone]).unwrap();
+            b.sync_files(&[d, gone]).unwrap();
+            assert_eq!(b.durable(), mode == Durability::PerBlob);
+        }
+        let elsewhere = tempfile::tempdir().unwrap();
+        let moved = Blobs::with_durability(&elsewhere.path().join("no-store"), Durability::Batched);
+        #[cfg(target_os = "linux")]
+        assert!(moved.sync_batch(&[d]).is_err(), "syncfs of a missing store");
+        assert!(
+            moved.sync_batch(&[]).is_ok(),
+            "an empty batch syncs nothing"
+        );
+    }
+
+    /// A blob of 4 KiB or more that compresses is stored as zstd and reads back; the file
+    /// is smaller than the payload.
+    #[test]
+    fn a_large_compressible_blob_is_stored_compressed() {
+        let (_dir, b) = store();
+        let payload: Vec<u8> = (0..100_000u32)
+            .flat_map(|i| (i / 10).to_le_bytes())
+            .collect();
+        let d = Digest::of(&payload);
+        b.put(&payload, &d).unwrap();
+        let on_disk = std::fs::metadata(b.path(&d)).unwrap().len() as usize;
+        assert!(on_disk < payload.len() / 2, "{on_disk} bytes on disk");
+        assert_eq!(b.get(&d).unwrap(), payload);
+        assert_eq!(b.list(), vec![(d, on_disk as u64)]);
     }
 }

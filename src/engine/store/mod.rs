@@ -4,7 +4,7 @@
 //! cache/DAG-STORE       marker: "dag-store format 1"; a directory without it is not a store
 //! cache/LOCK            exclusive writer lock (holds the writer's pid)
 //! cache/actions.log     action cache, see [`actions`]
-//! cache/blobs/ab/cd…    payloads larger than actions::INLINE_MAX, see [`blobs`]
+//! cache/blobs/ab/cd…    payloads larger than actions::INLINE_MAX, plain or zstd, see [`blobs`]
 //! cache/runs/<id>.json  one run record per `dag run`; ids `r<seq>-<utc stamp>-<pid>`
 //! cache/tmp/            temp files and scratch dirs; swept when a writer opens the store
 //! cache/tmp/jobs/<id>/  job directories of the process executor (see `exec::worker`)
@@ -24,7 +24,7 @@ pub mod pack;
 use crate::engine::digest::Digest;
 use crate::engine::record::RunRecord;
 use actions::{ActionLog, OutRef};
-use blobs::{BlobError, Blobs};
+use blobs::{BlobError, Blobs, Durability};
 use std::io;
 use std::path::{Path, PathBuf};
 
@@ -225,7 +225,14 @@ impl Store {
         }
         let mut store = Store {
             root: root.to_path_buf(),
-            blobs: Blobs::new(root, durable),
+            blobs: Blobs::with_durability(
+                root,
+                if durable {
+                    Durability::Batched
+                } else {
+                    Durability::Off
+                },
+            ),
             actions,
             next_run_seq: 1,
             _lock: Some(lock),

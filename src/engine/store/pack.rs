@@ -18,16 +18,17 @@
 //! entry is one node ([`PackNode`]): its path, its current [`ActionRecord`] (key, outputs
 //! with their digests) and, per output, the payload when the store keeps it inline (at most
 //! [`INLINE_MAX`](super::actions::INLINE_MAX) bytes) or nothing when it is a blob. Blobs are
-//! raw payloads (not the store's envelope), each the target of the outputs (and logs) of the
-//! packed records, once however many records share it.
+//! raw payloads (not the store's envelope, so never compressed: the importing store applies
+//! its own compression rule when it writes them), each the target of the outputs (and logs)
+//! of the packed records, once however many records share it.
 //!
 //! Import verifies the whole pack before it writes anything: the magic, both versions (a pack
 //! of another `KEY_VERSION` is refused: its keys can never match this dag's), every index
 //! entry's checksum and decode, the section checksums, every inline payload and blob payload
 //! against its BLAKE3 digest, and that every blob output is in the blob table. A failure names
 //! the entry (node path or blob digest) and its byte offset in the pack. Only then does it
-//! take the store's writer lock and write, blobs first (through [`super::blobs::Blobs::put`]),
-//! then the records (through [`super::actions::ActionLog::put`] and `alias`), so a later run
+//! take the store's writer lock and write, blobs first (through [`super::blobs::Blobs::put`],
+//! made durable by one [`super::blobs::Blobs::sync_batch`]), then the records (through [`super::actions::ActionLog::put`] and `alias`), so a later run
 //! finds them by key like results it computed itself. A pack is written to a temp file next
 //! to its destination and renamed into place.
 use super::Store;
@@ -580,6 +581,15 @@ pub fn import(store: &mut Store, pack: &VerifiedPack) -> Result<ImportSummary, P
         s.blob_bytes += b.len;
         at += b.len;
     }
+    // The blobs are durable before any record names them (one sync for the whole pack).
+    let digests: Vec<Digest> = pack.blobs.iter().map(|b| b.digest).collect();
+    store
+        .blobs
+        .sync_batch(&digests)
+        .map_err(|source| PackError::Sync {
+            path: store.root.join("blobs"),
+            source,
+        })?;
     for n in &pack.nodes {
         let key = n.record.key;
         let before = store.actions.key_for_path(&n.path);
