@@ -29,7 +29,8 @@ pub const COMPRESS_MIN: usize = 4 << 10;
 /// A compressed envelope is kept only if it is at least this many percent smaller than the
 /// plain one.
 pub const COMPRESS_SAVING_PCT: usize = 10;
-/// zstd level: 3 (zstd's default) compresses a booster artifact in about a millisecond.
+/// zstd level: 3 (zstd's default); a whole put of the reference booster artifact (4.8 KB to
+/// a 3.0 KB file) takes about 0.1 ms (`benches/engine.rs`, `store/blob_put_booster`).
 pub const COMPRESS_LEVEL: i32 = 3;
 /// Largest payload length a compressed envelope may declare (a damaged length field must
 /// not make a reader allocate the address space).
