@@ -45,6 +45,41 @@ pub enum ExecutorKind {
     Local,
     /// One child `dag worker` process per node (the job-directory protocol).
     Process,
+    /// Slurm job arrays, one task (`dag worker`) per node; the store must be on a
+    /// filesystem the compute nodes share. See the `--slurm-*` options.
+    Slurm,
+}
+
+/// Defaults for `--executor slurm`; a node's graph-file `resources` override them. None of
+/// them is in any key.
+#[derive(Args, Clone, Debug)]
+#[command(next_help_heading = "Slurm (--executor slurm)")]
+pub struct SlurmArgs {
+    /// Partition (`sbatch --partition`) for nodes whose resources name none.
+    #[arg(long, value_name = "NAME")]
+    pub slurm_partition: Option<String>,
+    /// Account (`sbatch --account`).
+    #[arg(long, value_name = "NAME")]
+    pub slurm_account: Option<String>,
+    /// Time limit (`sbatch --time`, e.g. 04:00:00) for nodes without `time` or `timeout_s`.
+    #[arg(long, value_name = "TIME")]
+    pub slurm_time: Option<String>,
+    /// CPUs per task (`sbatch --cpus-per-task`).
+    #[arg(long, value_name = "N")]
+    pub slurm_cpus: Option<u32>,
+    /// Memory per task in MB (`sbatch --mem`).
+    #[arg(long, value_name = "MB")]
+    pub slurm_mem_mb: Option<u64>,
+    /// An extra `sbatch` flag, verbatim (repeatable), e.g. --slurm-flag=--qos=short.
+    #[arg(long, value_name = "FLAG", allow_hyphen_values = true)]
+    pub slurm_flag: Vec<String>,
+    /// Milliseconds between polls of Slurm (one squeue or sacct for all jobs).
+    #[arg(long, value_name = "MS", default_value_t = 1000)]
+    pub slurm_poll_ms: u64,
+    /// Seconds to keep looking for a task's result file after Slurm says it ended (NFS
+    /// attribute caching can hide it for a while).
+    #[arg(long, value_name = "S", default_value_t = 30)]
+    pub slurm_grace_s: u64,
 }
 
 #[derive(Args)]
@@ -65,7 +100,8 @@ pub struct RunArgs {
     pub graph: PathBuf,
     #[command(flatten)]
     pub store: StoreArg,
-    /// Nodes run at once: worker threads or processes (default: the number of CPUs).
+    /// Nodes run at once: worker threads or processes (default: the number of CPUs; Slurm
+    /// decides for itself under --executor slurm).
     #[arg(short, long)]
     pub jobs: Option<usize>,
     /// Where dirty nodes run.
@@ -92,6 +128,8 @@ pub struct RunArgs {
     /// Plan and report what would run; write nothing (works on a read-only store).
     #[arg(long)]
     pub dry_run: bool,
+    #[command(flatten)]
+    pub slurm: SlurmArgs,
 }
 
 #[derive(Args)]

@@ -1,9 +1,11 @@
 //! `dag run`: load and validate the graph, lock the store, run, write the run record.
-use super::args::{ExecutorKind, RunArgs};
+use super::args::{ExecutorKind, RunArgs, SlurmArgs};
 use super::output::{emit, emit_json};
 use super::{CliError, exit};
 use crate::engine::dirty::{DirtyReason, render};
+use crate::engine::exec::slurm::{SlurmConfig, SlurmExecutor};
 use crate::engine::exec::{Executor, LocalExecutor, ProcessExecutor};
+use crate::engine::resources::Resources;
 use crate::engine::schedule::{Observer, Outcome, RunOptions, run_with};
 use crate::engine::{Graph, Store};
 use crate::stages::artifacts::StudyTable;
@@ -135,6 +137,32 @@ fn study_summary(graph: &Graph, store: &Store) -> String {
     s
 }
 
+/// The Slurm executor for `--executor slurm`, its defaults checked as graph resources are.
+fn slurm_executor(a: &SlurmArgs, store: &Store) -> Result<SlurmExecutor, CliError> {
+    let exe = std::env::current_exe()
+        .map_err(|e| anyhow::anyhow!("cannot find the dag binary to run workers: {e}"))?;
+    let mut cfg = SlurmConfig::new(exe);
+    cfg.defaults = Resources {
+        partition: a.slurm_partition.clone(),
+        account: a.slurm_account.clone(),
+        time: a.slurm_time.clone(),
+        cpus: a.slurm_cpus,
+        memory_mb: a.slurm_mem_mb,
+        slurm_flags: a.slurm_flag.clone(),
+        timeout_ms: None,
+    };
+    if let Err((field, why)) = cfg.defaults.validate() {
+        let flag = match field.as_str() {
+            "memory_mb" => "slurm-mem-mb".to_string(),
+            f => format!("slurm-{f}"),
+        };
+        return Err(CliError::Usage(format!("--{flag}: {why}")));
+    }
+    cfg.poll = std::time::Duration::from_millis(a.slurm_poll_ms.max(10));
+    cfg.grace = std::time::Duration::from_secs(a.slurm_grace_s);
+    Ok(SlurmExecutor::new(store, cfg).map_err(|e| anyhow::anyhow!("--executor slurm: {e}"))?)
+}
+
 pub fn run(a: RunArgs) -> Result<i32, CliError> {
     if a.dry_run {
         return super::status::dry_run(&a.graph, &a.store.store, a.json, a.verbose);
@@ -207,8 +235,10 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
                 .map_err(|e| anyhow::anyhow!("{}: {e}", store.root.display()))?;
             Box::new(exec)
         }
+        ExecutorKind::Slurm => Box::new(slurm_executor(&a.slurm, &store)?),
     };
     let report = run_with(&graph, &mut store, &opts, &CANCEL, &obs, &mut *exec);
+    let submissions = exec.submissions();
     drop(exec);
     obs.bar.finish_and_clear();
     let rec = &report.record;
@@ -228,6 +258,7 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
             "not_run": rec.not_run,
             "interrupted": rec.interrupted,
             "elapsed_ms": rec.elapsed_ms,
+            "submissions": submissions,
         }));
     } else {
         let mut s = String::new();
@@ -288,6 +319,12 @@ pub fn run(a: RunArgs) -> Result<i32, CliError> {
             rec.elapsed_ms,
             rec.run_id
         ));
+        if let Some(n) = &submissions {
+            s.push_str(&format!(
+                "submitted {} jobs in {} batches; adopted {} finished and {} running jobs of an earlier run\n",
+                n.tasks, n.batches, n.adopted_results, n.adopted_running
+            ));
+        }
         s.push_str(&study_summary(&graph, &store));
         emit(&s);
     }

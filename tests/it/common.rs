@@ -103,6 +103,18 @@ impl Env {
         v
     }
 
+    /// A node's output digests and the executor its record names, from `explain`.
+    pub fn outputs_and_executor(&self, node: &str) -> (Vec<String>, String) {
+        let x = self.explain(node);
+        let ds = x["outputs"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{node}: no outputs in {x:#}"))
+            .iter()
+            .map(|o| o["digest"].as_str().unwrap().to_string())
+            .collect();
+        (ds, x["executor"].as_str().unwrap_or_default().to_string())
+    }
+
     /// The store's `actions.log`.
     pub fn actions_log(&self) -> PathBuf {
         self.store.join("actions.log")

@@ -46,16 +46,7 @@ const NODES: &[&str] = &["src", "d0", "d1", "d2", "d3", "report", "count", "end"
 fn digests(env: &Env) -> Vec<(String, Vec<String>)> {
     NODES
         .iter()
-        .map(|n| {
-            let x = env.explain(n);
-            let ds = x["outputs"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|o| o["digest"].as_str().unwrap().to_string())
-                .collect();
-            (n.to_string(), ds)
-        })
+        .map(|n| (n.to_string(), env.outputs_and_executor(n).0))
         .collect()
 }
 

@@ -15,9 +15,11 @@
 //! one twice, or from two hosts, is harmless; a record is what makes it a result.
 //!
 //! [`worker`] is the job-directory protocol a process-based executor uses to run one job
-//! elsewhere, and the entry point of `dag worker`.
+//! elsewhere, and the entry point of `dag worker`; [`process`] runs it as child processes,
+//! [`slurm`] as Slurm array tasks.
 pub mod local;
 pub mod process;
+pub mod slurm;
 pub mod worker;
 
 use crate::engine::digest::Digest;
@@ -35,6 +37,7 @@ use std::time::{Duration, Instant};
 
 pub use local::LocalExecutor;
 pub use process::ProcessExecutor;
+pub use slurm::SlurmExecutor;
 
 /// Where an input's bytes come from.
 pub enum InputSrc {
@@ -157,6 +160,64 @@ pub trait Executor {
     /// The run is being interrupted: ask running jobs to stop and do not start queued ones
     /// (both still come back from `next`, as failures).
     fn cancel(&mut self);
+    /// What a batch executor submitted (`None` for executors that submit nothing).
+    fn submissions(&self) -> Option<Submissions> {
+        None
+    }
+}
+
+/// What a batch executor handed to its scheduler (the run's `--json` `submissions`).
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+pub struct Submissions {
+    /// Batch submissions (`sbatch` calls, one per array).
+    pub batches: u64,
+    /// Jobs in them (array tasks).
+    pub tasks: u64,
+    /// Finished results of an earlier run's jobs, taken over without submitting anything.
+    pub adopted_results: u64,
+    /// Jobs of an earlier run still queued or running, waited for instead of resubmitted.
+    pub adopted_running: u64,
+}
+
+/// A job that never started because the run was interrupted.
+pub fn interrupted(job: Job) -> JobResult {
+    JobResult::Failed {
+        job,
+        error: "interrupted before it started".into(),
+        log_tail: None,
+    }
+}
+
+/// A worker's report must match its job: one output per declared output, inline payloads
+/// that hash to their digest, blob files that exist (and, with `read_blobs`, read back
+/// verified: for results an earlier run left behind).
+pub fn check_report(
+    job: &Job,
+    done: &Finished,
+    blobs: &Blobs,
+    read_blobs: bool,
+) -> Result<(), String> {
+    if done.outputs.len() != job.n_outputs {
+        return Err(format!(
+            "the worker reported {} outputs, the node declares {}",
+            done.outputs.len(),
+            job.n_outputs
+        ));
+    }
+    for p in &done.outputs {
+        let ok = match &p.inline {
+            Some(b) => Digest::of(b) == p.digest && b.len() as u64 == p.size,
+            None if read_blobs => blobs.get(&p.digest).is_ok(),
+            None => blobs.path(&p.digest).is_file(),
+        };
+        if !ok {
+            return Err(format!(
+                "the worker reported output {} but its bytes do not match",
+                p.digest.short()
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Why a job's inputs could not be read.

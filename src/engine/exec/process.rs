@@ -6,10 +6,9 @@
 //! another node will. Job directories live under the store's `tmp/jobs/` (swept when a writer
 //! opens the store, so a killed run leaves nothing behind) and are removed once the result is
 //! read. At most `n` children run at once; the rest wait in a queue.
-use super::worker::{self, CANCEL_FILE, JobFile, JobItem, LOG_FILE, WorkerResult};
-use super::{ExecError, Executor, Finished, InputSrc, Job, JobResult};
+use super::worker::{self, CANCEL_FILE, JobFile, LOG_FILE, WorkerResult};
+use super::{ExecError, Executor, Job, JobResult, check_report, interrupted};
 use crate::engine::builtin::command::tail;
-use crate::engine::digest::Digest;
 use crate::engine::store::Store;
 use crate::engine::store::blobs::Blobs;
 use std::collections::{HashMap, VecDeque};
@@ -69,39 +68,6 @@ impl ProcessExecutor {
         })
     }
 
-    /// The job file for `job`: inline inputs travel in it, blob inputs by digest.
-    fn job_file(&self, job: &Job) -> JobFile {
-        JobFile {
-            store: self.store.clone(),
-            durable: self.blobs.durable(),
-            executor: NAME.into(),
-            node: job.path.clone(),
-            stage: job.stage.name().to_string(),
-            stage_version: job.stage.version(),
-            params: job.params_bytes.to_vec(),
-            key: job.key,
-            n_outputs: job.n_outputs,
-            resources: (*job.resources).clone(),
-            inputs: job
-                .inputs
-                .iter()
-                .map(|(name, srcs)| {
-                    let items = srcs
-                        .iter()
-                        .map(|s| JobItem {
-                            digest: s.digest(),
-                            inline: match s {
-                                InputSrc::Bytes(b) => Some(b.to_vec()),
-                                InputSrc::Blob { .. } => None,
-                            },
-                        })
-                        .collect();
-                    (name.clone(), items)
-                })
-                .collect(),
-        }
-    }
-
     /// Starts queued jobs while fewer than `n` run.
     fn start_queued(&mut self) {
         while self.running.len() < self.n
@@ -130,7 +96,11 @@ impl ProcessExecutor {
 
     /// Writes the job directory and starts its worker; a thread waits for it.
     fn spawn(&self, dir: &Path, job: &Job, id: u64) -> Result<(), String> {
-        worker::write_job(dir, &self.job_file(job)).map_err(|e| format!("job directory: {e}"))?;
+        worker::write_job(
+            dir,
+            &JobFile::of(job, &self.store, self.blobs.durable(), NAME),
+        )
+        .map_err(|e| format!("job directory: {e}"))?;
         let log_path = dir.join(LOG_FILE);
         let log =
             std::fs::File::create(&log_path).map_err(|e| format!("{}: {e}", log_path.display()))?;
@@ -156,7 +126,7 @@ impl ProcessExecutor {
     fn collect(&mut self, id: u64, status: io::Result<ExitStatus>) -> Option<JobResult> {
         let Running { job, dir } = self.running.remove(&id)?;
         let result = match worker::read_result(&dir) {
-            Ok(WorkerResult::Done(done)) => match self.check(&job, &done) {
+            Ok(WorkerResult::Done(done)) => match check_report(&job, &done, &self.blobs, false) {
                 Ok(()) => JobResult::Done { job, done },
                 Err(error) => JobResult::Failed {
                     job,
@@ -191,31 +161,6 @@ impl ProcessExecutor {
         };
         let _ = std::fs::remove_dir_all(&dir);
         Some(result)
-    }
-
-    /// A worker's report must match the job: one output per declared output, inline payloads
-    /// that hash to their digest, blob files that exist.
-    fn check(&self, job: &Job, done: &Finished) -> Result<(), String> {
-        if done.outputs.len() != job.n_outputs {
-            return Err(format!(
-                "the worker reported {} outputs, the node declares {}",
-                done.outputs.len(),
-                job.n_outputs
-            ));
-        }
-        for p in &done.outputs {
-            let ok = match &p.inline {
-                Some(b) => Digest::of(b) == p.digest && b.len() as u64 == p.size,
-                None => self.blobs.path(&p.digest).is_file(),
-            };
-            if !ok {
-                return Err(format!(
-                    "the worker reported output {} but its bytes do not match",
-                    p.digest.short()
-                ));
-            }
-        }
-        Ok(())
     }
 }
 
@@ -266,14 +211,6 @@ impl Executor for ProcessExecutor {
         while let Some(job) = self.queue.pop_front() {
             self.ready.push_back(interrupted(job));
         }
-    }
-}
-
-fn interrupted(job: Job) -> JobResult {
-    JobResult::Failed {
-        job,
-        error: "interrupted before it started".into(),
-        log_tail: None,
     }
 }
 

@@ -23,7 +23,7 @@
 //! that wrote the job holds the store's writer lock, and the worker works on its behalf) and
 //! never opens the action log. A corrupt input blob it finds is dropped, as the local pool
 //! does, so the producer's rerun can write it again.
-use super::{Finished, InputError, StageRun, read_blob, run_stage};
+use super::{Finished, InputError, InputSrc, Job, StageRun, read_blob, run_stage};
 use crate::engine::digest::Digest;
 use crate::engine::stage::{Inputs, Registry};
 use crate::engine::store::atomic::write_atomic;
@@ -80,6 +80,42 @@ pub struct JobFile {
     pub resources: crate::engine::resources::Resources,
     /// Bound inputs in declared order: name, items.
     pub inputs: Vec<(String, Vec<JobItem>)>,
+}
+
+impl JobFile {
+    /// The job file of `job`: inline inputs travel in it, blob inputs by digest; blobs live
+    /// in `store` (absolute), and the result's `executor` field says `executor`.
+    pub fn of(job: &Job, store: &Path, durable: bool, executor: &str) -> JobFile {
+        JobFile {
+            store: store.to_path_buf(),
+            durable,
+            executor: executor.into(),
+            node: job.path.clone(),
+            stage: job.stage.name().to_string(),
+            stage_version: job.stage.version(),
+            params: job.params_bytes.to_vec(),
+            key: job.key,
+            n_outputs: job.n_outputs,
+            resources: (*job.resources).clone(),
+            inputs: job
+                .inputs
+                .iter()
+                .map(|(name, srcs)| {
+                    let items = srcs
+                        .iter()
+                        .map(|s| JobItem {
+                            digest: s.digest(),
+                            inline: match s {
+                                InputSrc::Bytes(b) => Some(b.to_vec()),
+                                InputSrc::Blob { .. } => None,
+                            },
+                        })
+                        .collect();
+                    (name.clone(), items)
+                })
+                .collect(),
+        }
+    }
 }
 
 /// What the worker reports.

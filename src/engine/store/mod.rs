@@ -33,7 +33,7 @@ pub const MARKER: &str = "DAG-STORE";
 /// Store format version written into the marker.
 pub const FORMAT_VERSION: u32 = 1;
 /// The names a store directory holds (besides the marker).
-const STORE_NAMES: [&str; 5] = ["LOCK", "actions.log", "blobs", "runs", "tmp"];
+const STORE_NAMES: [&str; 6] = ["LOCK", "actions.log", "blobs", "runs", "slurm", "tmp"];
 
 /// Errors opening or using a store. Each names the file at fault.
 #[derive(Debug, thiserror::Error)]
