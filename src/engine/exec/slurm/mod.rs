@@ -21,7 +21,9 @@
 //! - **Failures.** A task killed from outside (`CANCELLED`, `TIMEOUT`, `OUT_OF_MEMORY`,
 //!   `NODE_FAIL`, `PREEMPTED`, `BOOT_FAIL`, `DEADLINE`) fails its node at once with the state as
 //!   the reason (`Slurm job 123_4 TIMEOUT`) and the tails of the worker's log and Slurm's
-//!   output file. A task that failed inside (the stage's error) reports the worker's error.
+//!   output file (a failed worker result is held until a poll names the task's state). A
+//!   task that failed inside (the stage's error, Slurm state `FAILED`) reports the worker's
+//!   error.
 //!   `COMPLETED` or `FAILED` without a result file, or a task Slurm no longer knows, fails
 //!   after the grace period (see below). The scheduler has no retry policy; a failed node is
 //!   run again by the next `dag run`, like any node without a result.
@@ -266,10 +268,11 @@ impl SlurmExecutor {
         }
         let task = layout::submitted_task(&dir);
         if dir.join(RESULT_FILE).exists() {
-            if let (Ok(WorkerResult::Done(mut done)), Some((id, _))) =
-                (worker::read_result(&dir), &task)
-            {
-                done.executor = format!("{NAME}:{id}");
+            if let Ok(WorkerResult::Done(mut done)) = worker::read_result(&dir) {
+                // (no task id: the earlier head died before recording the array's id)
+                if let Some((id, _)) = &task {
+                    done.executor = format!("{NAME}:{id}");
+                }
                 if check_report(&job, &done, &self.blobs, true).is_ok() {
                     self.stats.adopted_results += 1;
                     self.delivered.push(dir);
@@ -392,9 +395,10 @@ impl SlurmExecutor {
         }
     }
 
-    /// Collects the tasks whose result files have appeared. A worker that reports it was
-    /// interrupted (a signal: `scancel`, a time limit, preemption) is held until a poll says
-    /// which state Slurm gave the task, or for the grace period, so the failure names it.
+    /// Collects the tasks whose result files have appeared. A failed result is held until a
+    /// poll says the task ended and in which state (a signal from `scancel`, a time limit or
+    /// preemption kills the stage's command too, and the worker reports just that), or for
+    /// the grace period, so a killed task's failure names the Slurm state.
     fn scan(&mut self) {
         let now = Instant::now();
         let mut i = 0;
@@ -403,16 +407,12 @@ impl SlurmExecutor {
             if t.dir.join(RESULT_FILE).exists()
                 && let Ok(r) = worker::read_result(&t.dir)
             {
-                let signalled = matches!(
-                    r,
-                    WorkerResult::Failed {
-                        interrupted: true,
-                        ..
-                    }
-                );
+                // Any failure waits for Slurm's word: a signal from `scancel` reaches the
+                // stage's command and the worker alike, so the worker cannot tell.
+                let failed = matches!(r, WorkerResult::Failed { .. });
                 let held = *t.held.get_or_insert(now);
-                let state_known = matches!(t.ended, Some((_, End::Slurm(_))));
-                if !signalled || t.adopted || state_known || now - held >= self.cfg.grace {
+                let state_known = t.ended.is_some();
+                if !failed || t.adopted || state_known || now - held >= self.cfg.grace {
                     let t = self.running.swap_remove(i);
                     self.deliver(t, r);
                     continue;
