@@ -91,6 +91,9 @@ use std::collections::{BTreeMap, VecDeque};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+/// Array tasks fsync every blob they write: a task may run on another host, whose writes
+/// the head's one `syncfs` per group of results (`Blobs::sync_batch`) does not reach.
+const WORKER_FSYNC: bool = true;
 /// The executor's name; records say `slurm:<array>_<task>`.
 pub const NAME: &str = "slurm";
 /// Most tasks in one array (Slurm's default `MaxArraySize` is 1001).
@@ -342,7 +345,7 @@ impl SlurmExecutor {
                 let dir = self.layout.job_dir(&job.key);
                 let _ = std::fs::remove_dir_all(&dir);
                 dirs.push(dir.clone());
-                let file = JobFile::of(job, &self.store, self.blobs.durable(), NAME);
+                let file = JobFile::of(job, &self.store, WORKER_FSYNC, NAME);
                 worker::write_job(&dir, &file)?;
                 layout::write_pointer(&dir, &adir, i as u32)?;
             }
