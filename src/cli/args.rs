@@ -31,6 +31,9 @@ pub enum Cmd {
     Gc(GcArgs),
     /// Store maintenance: verify, stats, export and import of cache packs.
     Cache(CacheArgs),
+    /// Compare the study table's metrics with a committed baseline, within tolerances;
+    /// say what moved and why (exit 1 if anything regressed).
+    Regress(RegressArgs),
     /// List the stage kinds graph files may use.
     Stages,
     /// Run one job directory written by a process or cluster executor (not for humans).
@@ -155,6 +158,25 @@ pub struct ExplainArgs {
     /// How many levels of the upstream chain to print (default: all).
     #[arg(long)]
     pub depth: Option<usize>,
+}
+
+#[derive(Args)]
+#[command(group(clap::ArgGroup::new("mode").required(true).args(["baseline", "write_baseline"])))]
+pub struct RegressArgs {
+    pub graph: PathBuf,
+    /// The baseline `metrics.csv` to compare with (its sidecar: the same name, `.json`).
+    #[arg(long)]
+    pub baseline: Option<PathBuf>,
+    /// Write the study's metrics as a baseline to this file, and its `.json` sidecar.
+    #[arg(long)]
+    pub write_baseline: Option<PathBuf>,
+    /// TOML file overriding per-metric tolerances (`hic36 = { abs = 10.0, rel = 0.05 }`).
+    #[arg(long, conflicts_with = "write_baseline")]
+    pub tolerances: Option<PathBuf>,
+    #[command(flatten)]
+    pub store: StoreArg,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args)]

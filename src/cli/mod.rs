@@ -1,6 +1,7 @@
 //! The `dag` command line: one file per command; `main.rs` only calls [`main`].
 //!
-//! Exit codes: 0 success · 1 a node failed (or `cache verify` found corruption) · 2 bad
+//! Exit codes: 0 success · 1 a node failed (or `cache verify` found corruption, or
+//! `regress` found regressions) · 2 bad
 //! usage, a refused graph file, a refused store (missing for a read-only command, not a
 //! store, a file, not writable), or a refused cache pack (no match, another version, corrupt) · 3 the store is locked (`--no-wait`) · 130 interrupted.
 //! `dag worker` adds 2 for an unusable job directory or a stage this binary lacks, and 4
@@ -12,6 +13,7 @@ mod export;
 mod gc;
 mod graph;
 mod output;
+mod regress;
 mod run;
 mod show;
 mod signals;
@@ -39,6 +41,8 @@ pub enum CliError {
     Store(#[from] crate::engine::store::StoreError),
     #[error(transparent)]
     Pack(#[from] crate::engine::store::pack::PackError),
+    #[error(transparent)]
+    Regress(#[from] crate::stages::regress::RegressError),
     #[error("{0}")]
     Usage(String),
     #[error(transparent)]
@@ -54,7 +58,7 @@ impl From<crate::engine::GraphError> for CliError {
 impl CliError {
     fn code(&self) -> i32 {
         match self {
-            CliError::Graph(_) | CliError::Usage(_) => exit::USAGE,
+            CliError::Graph(_) | CliError::Usage(_) | CliError::Regress(_) => exit::USAGE,
             CliError::Store(crate::engine::store::StoreError::Locked { .. }) => exit::LOCKED,
             CliError::Store(e) if e.is_refusal() => exit::USAGE,
             CliError::Pack(e) if e.is_refusal() => exit::USAGE,
@@ -110,6 +114,7 @@ pub fn main() -> i32 {
         Cmd::Export(a) => export::export(a),
         Cmd::Gc(a) => gc::gc(a),
         Cmd::Cache(a) => cache::cache(a),
+        Cmd::Regress(a) => regress::regress(a),
         Cmd::Stages => graph::stages(),
         Cmd::Worker(a) => worker::worker(a),
     };

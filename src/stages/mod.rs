@@ -15,6 +15,7 @@ pub mod metrics;
 pub mod occupant;
 pub mod position;
 pub mod pulse;
+pub mod regress;
 pub mod route;
 pub mod sample;
 pub mod seed;

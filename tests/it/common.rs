@@ -218,3 +218,71 @@ pub fn tree(dir: &Path) -> std::collections::BTreeMap<String, Vec<u8>> {
     walk(dir, dir, &mut out);
     out
 }
+
+/// A file of the repository (`seeds/seed-smoke.dagpack`, `graphs/smoke.toml`).
+pub fn repo_file(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+/// The CI regression flow's fixture: a fresh store holding the committed seed pack, with
+/// `src` as the graph (the smoke study or an edit of it). Fails, saying to run
+/// `scripts/refresh-seed-pack`, if the pack is refused (another KEY_VERSION) or if a node
+/// it should cover would run (a stage version or code default changed since it was made).
+/// Returns the env and the nodes the run must execute: those downstream of settling.
+pub fn seeded_smoke(src: &str) -> (Env, BTreeSet<String>) {
+    let env = Env::new(src);
+    let pack = repo_file("seeds/seed-smoke.dagpack");
+    let (code, err) = env.import_pack(&pack);
+    assert_eq!(
+        code,
+        0,
+        "the committed seed pack {} is stale or broken ({err}): run scripts/refresh-seed-pack and commit its output",
+        pack.display()
+    );
+    let g = dag::engine::Graph::load(&env.graph, &dag::stages::registry()).expect("graph");
+    let settle: Vec<usize> = (0..g.nodes.len())
+        .filter(|&i| g.nodes[i].stage.name() == "settle")
+        .collect();
+    assert!(!settle.is_empty(), "the graph has no settle node");
+    let expected: BTreeSet<String> = g
+        .downstream(&settle)
+        .into_iter()
+        .filter(|i| !settle.contains(i))
+        .map(|i| g.nodes[i].path.clone())
+        .collect();
+    let st = env.status();
+    let would_run: BTreeSet<String> = paths(&st["dirty"])
+        .union(&paths(&st["pending"]))
+        .cloned()
+        .collect();
+    let stale: Vec<&String> = would_run.difference(&expected).collect();
+    assert!(
+        stale.is_empty(),
+        "the committed seed pack {} is stale: {stale:?} would run again ({:#}); run scripts/refresh-seed-pack and commit its output",
+        pack.display(),
+        st["dirty"]
+    );
+    (env, expected)
+}
+
+/// `dag regress GRAPH --baseline FILE [extra] --json`: (exit code, parsed JSON).
+pub fn regress_json(env: &Env, baseline: &Path, extra: &[&str]) -> (i32, Value) {
+    let g = env.graph.to_str().unwrap().to_string();
+    let b = baseline.to_str().unwrap().to_string();
+    let mut args = vec!["regress", g.as_str(), "--baseline", b.as_str(), "--json"];
+    args.extend_from_slice(extra);
+    json_of(&mut env.dag(&args))
+}
+
+/// `dag regress GRAPH --baseline FILE` (the human report): (exit code, stdout).
+pub fn regress_text(env: &Env, baseline: &Path) -> (i32, String) {
+    let g = env.graph.to_str().unwrap().to_string();
+    let out = env
+        .dag(&["regress", &g, "--baseline", baseline.to_str().unwrap()])
+        .output()
+        .unwrap();
+    (
+        out.status.code().expect("exit code"),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+    )
+}
