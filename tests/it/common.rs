@@ -286,3 +286,16 @@ pub fn regress_text(env: &Env, baseline: &Path) -> (i32, String) {
         String::from_utf8_lossy(&out.stdout).to_string(),
     )
 }
+
+/// `graphs/smoke.toml`, with `[defaults.STAGE]` holding `line` when given.
+pub fn smoke_graph(defaults: Option<(&str, &str)>) -> String {
+    let src = std::fs::read_to_string(repo_file("graphs/smoke.toml")).expect("smoke graph");
+    match defaults {
+        Some((stage, line)) => src.replacen(
+            "[[node]]",
+            &format!("[defaults.{stage}]\n{line}\n\n[[node]]"),
+            1,
+        ),
+        None => src,
+    }
+}

@@ -1,17 +1,11 @@
 //! A crash setting changed in a copy of the smoke graph moves the metrics: `dag regress`
 //! exits 1 and names the changed setting, on the crash node, as the cause of every moved
 //! row; the seed pack still covers everything up to settling.
-use crate::common::{regress_json, regress_text, repo_file, seeded_smoke};
+use crate::common::{regress_json, regress_text, repo_file, seeded_smoke, smoke_graph};
 
 #[test]
 fn changed_crash_setting_fails_and_is_named_as_the_cause() {
-    let src = std::fs::read_to_string(repo_file("graphs/smoke.toml")).unwrap();
-    // The code default is 30 ms of belt tightening; a [defaults.crash] entry overrides it.
-    let edited = src.replacen(
-        "[[node]]",
-        "[defaults.crash]\ntighten_ms = 20.0\n\n[[node]]",
-        1,
-    );
+    let edited = smoke_graph(Some(("crash", "tighten_ms = 20.0")));
     let (env, expected) = seeded_smoke(&edited);
     assert_eq!(env.run_ok(), expected);
     let (code, v) = regress_json(&env, &repo_file("seeds/smoke-baseline.csv"), &[]);

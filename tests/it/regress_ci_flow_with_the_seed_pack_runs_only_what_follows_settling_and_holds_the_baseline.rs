@@ -2,11 +2,11 @@
 //! study run, and `dag regress` against the committed baseline. No node the pack covers
 //! executes (exactly the nodes downstream of settling run: routes, crashes, metrics and
 //! the table) and the metrics hold (exit 0).
-use crate::common::{regress_json, repo_file, seeded_smoke};
+use crate::common::{regress_json, repo_file, seeded_smoke, smoke_graph};
 
 #[test]
 fn ci_flow_runs_only_what_follows_settling_and_holds_the_baseline() {
-    let src = std::fs::read_to_string(repo_file("graphs/smoke.toml")).unwrap();
+    let src = smoke_graph(None);
     let (env, expected) = seeded_smoke(&src);
     assert!(expected.iter().any(|p| p.ends_with("/crash-aft")));
     assert!(expected.contains("study-table"));

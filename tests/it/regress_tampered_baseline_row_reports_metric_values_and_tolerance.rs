@@ -1,7 +1,7 @@
 //! A baseline cell moved beyond its tolerance is reported with the metric, both values,
 //! the difference and the tolerance, and `dag regress` exits 1; one moved within its
 //! tolerance passes; a row missing from the baseline is reported.
-use crate::common::{regress_json, regress_text, repo_file, seeded_smoke};
+use crate::common::{regress_json, regress_text, repo_file, seeded_smoke, smoke_graph};
 
 /// The committed baseline with `f` applied to its text, and its sidecar, in `dir`.
 fn tampered(dir: &std::path::Path, f: impl Fn(&str) -> String) -> std::path::PathBuf {
@@ -29,7 +29,7 @@ fn with_hic(csv: &str, by: impl Fn(f64) -> f64) -> (String, f64) {
 
 #[test]
 fn tampered_row_is_reported_with_metric_values_and_tolerance() {
-    let src = std::fs::read_to_string(repo_file("graphs/smoke.toml")).unwrap();
+    let src = smoke_graph(None);
     let (env, expected) = seeded_smoke(&src);
     assert_eq!(env.run_ok(), expected);
     let csv = std::fs::read_to_string(repo_file("seeds/smoke-baseline.csv")).unwrap();
