@@ -6,6 +6,10 @@ use crate::common::{regress_json, regress_text, repo_file, seeded_smoke, smoke_g
 #[test]
 fn changed_crash_setting_fails_and_is_named_as_the_cause() {
     let edited = smoke_graph(Some(("crash", "tighten_ms = 20.0")));
+    let want = format!(
+        "setting tighten_ms {:.1} → 20.0 (defaults)",
+        dag::scene::CrashSettings::default().tighten_ms
+    );
     let (env, expected) = seeded_smoke(&edited);
     assert_eq!(env.run_ok(), expected);
     let (code, v) = regress_json(&env, &repo_file("seeds/smoke-baseline.csv"), &[]);
@@ -26,17 +30,13 @@ fn changed_crash_setting_fails_and_is_named_as_the_cause() {
             c["node"],
             format!("design-{d:04}/crash-{}", r["lap_anchor"].as_str().unwrap())
         );
-        assert_eq!(
-            c["changes"][0], "setting tighten_ms 30.0 → 20.0 (defaults)",
-            "{c:#}"
-        );
+        assert_eq!(c["changes"][0], want.as_str(), "{c:#}");
     }
     // The human report says the same.
     let (code, text) = regress_text(&env, &repo_file("seeds/smoke-baseline.csv"));
     assert_eq!(code, 1);
     assert!(
-        text.contains("why: design-0000/crash-")
-            && text.contains("setting tighten_ms 30.0 → 20.0 (defaults)"),
+        text.contains("why: design-0000/crash-") && text.contains(&want),
         "{text}"
     );
 }

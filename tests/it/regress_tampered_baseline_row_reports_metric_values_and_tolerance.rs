@@ -16,14 +16,37 @@ fn tampered(dir: &std::path::Path, f: impl Fn(&str) -> String) -> std::path::Pat
     p
 }
 
-/// Replaces the `hic36` cell of the baseline's first data row with `by(old)`.
+/// The index of the baseline's first data row that has a HIC36 (a completed crash).
+fn first_with_hic(csv: &str) -> usize {
+    let col = csv
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .position(|h| h == "hic36");
+    let col = col.unwrap();
+    (1..)
+        .find(|&i| {
+            !csv.lines()
+                .nth(i)
+                .unwrap()
+                .split(',')
+                .nth(col)
+                .unwrap()
+                .is_empty()
+        })
+        .unwrap()
+}
+
+/// Replaces the `hic36` cell of the baseline's first completed row with `by(old)`.
 fn with_hic(csv: &str, by: impl Fn(f64) -> f64) -> (String, f64) {
+    let row = first_with_hic(csv);
     let mut lines: Vec<String> = csv.lines().map(str::to_string).collect();
     let col = lines[0].split(',').position(|h| h == "hic36").unwrap();
-    let mut cells: Vec<String> = lines[1].split(',').map(str::to_string).collect();
+    let mut cells: Vec<String> = lines[row].split(',').map(str::to_string).collect();
     let old: f64 = cells[col].parse().unwrap();
     cells[col] = format!("{:.3}", by(old));
-    lines[1] = cells.join(",");
+    lines[row] = cells.join(",");
     (lines.join("\n") + "\n", old)
 }
 
@@ -33,7 +56,7 @@ fn tampered_row_is_reported_with_metric_values_and_tolerance() {
     let (env, expected) = seeded_smoke(&src);
     assert_eq!(env.run_ok(), expected);
     let csv = std::fs::read_to_string(repo_file("seeds/smoke-baseline.csv")).unwrap();
-    let first = csv.lines().nth(1).unwrap().to_string();
+    let first = csv.lines().nth(first_with_hic(&csv)).unwrap().to_string();
     let (design, anchor) = {
         let mut it = first.split(',');
         (
