@@ -52,6 +52,10 @@ impl Observer for Progress {
             self.bar.println(msg.trim_end());
         }
     }
+    fn retrying(&self, path: &str, attempt: u32, error: &str) {
+        self.bar
+            .println(format!("RETRY {path} (attempt {attempt}): {error}"));
+    }
 }
 
 /// Most parallel jobs one run starts (a typo such as `-j 100000` would otherwise spawn
@@ -150,6 +154,7 @@ fn slurm_executor(a: &SlurmArgs, store: &Store) -> Result<SlurmExecutor, CliErro
         memory_mb: a.slurm_mem_mb,
         slurm_flags: a.slurm_flag.clone(),
         timeout_ms: None,
+        retries: None,
     };
     if let Err((field, why)) = cfg.defaults.validate() {
         let flag = match field.as_str() {

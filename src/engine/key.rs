@@ -19,7 +19,7 @@
 //! | the node path | stages never see it: a command gets no `DAG_NODE`, a domain stage gets only its settings and inputs, so two paths doing the same work share one entry |
 //! | the producing node of an input | only the input's bytes reach the stage, and their digest is keyed (row 6) |
 //! | the graph's *text* of a setting | the effective value is keyed (row 4): `x = 1` written or defaulted, `[defaults]` or node params, all give one key |
-//! | run resources (`resources = { timeout_s, cpus, memory_mb, time, partition, account, slurm_flags }`) | they decide whether and where a node runs; a node that hits its timeout or memory limit fails and caches nothing |
+//! | run resources (`resources = { timeout_s, cpus, memory_mb, time, partition, account, slurm_flags, retries }`) | they decide whether, where and how often a node runs; a node that hits its timeout or memory limit fails and caches nothing |
 //! | `dag`'s own environment | a command starts with an empty environment plus its keyed allow-list ([`crate::engine::builtin::command`]: fixed `PATH`, `env`, `pass_env` values captured into `env_captured`) |
 //! | timestamps, host, executor (local, process, Slurm job id) | recorded as provenance only; stages must be deterministic, which the process-executor test checks (same digests as local) |
 //! | `--jobs`, `--force`, `-v` | scheduling and reporting only |

@@ -42,6 +42,11 @@ pub struct Resources {
     /// Extra `sbatch` flags, verbatim.
     #[serde(default)]
     pub slurm_flags: Vec<String>,
+    /// Attempts after the first when the node fails (its stage errs, times out, its worker
+    /// dies, Slurm ends its task in a failure state); a check's rejection is a result, not a
+    /// failure, and is never retried.
+    #[serde(default)]
+    pub retries: Option<u32>,
 }
 
 impl Resources {

@@ -79,6 +79,8 @@ pub trait Observer: Sync {
     fn cached(&self, _path: &str) {}
     fn started(&self, _path: &str, _why: &[DirtyReason]) {}
     fn finished(&self, _path: &str, _outcome: &Outcome) {}
+    /// A failed node goes again (`resources.retries`): `attempt` is the one starting now.
+    fn retrying(&self, _path: &str, _attempt: u32, _error: &str) {}
 }
 
 /// An observer that ignores everything.
@@ -279,6 +281,8 @@ struct Scheduler<'a> {
     /// Output refs of resolved nodes.
     outs: Vec<Option<Box<[OutRef]>>>,
     outcomes: Vec<Option<Outcome>>,
+    /// Failed attempts so far, per node (retried while below `resources.retries`).
+    failed_attempts: Vec<u32>,
     /// Whether a node's dependants have been told it is done.
     notified: Vec<bool>,
     /// Nodes waiting for a producer that reruns because their input was unreadable.
@@ -342,6 +346,7 @@ impl<'a> Scheduler<'a> {
             waiting,
             outs: vec![None; n],
             outcomes: vec![None; n],
+            failed_attempts: vec![0; n],
             notified: vec![false; n],
             rerun_waiters: HashMap::new(),
             in_flight: HashMap::new(),
@@ -735,6 +740,16 @@ impl<'a> Scheduler<'a> {
             // its dependants are not run either rather than skipped.
             self.obs
                 .finished(&graph.nodes[job.node].path, &Outcome::NotRun);
+            return;
+        }
+        let failed = &mut self.failed_attempts[job.node];
+        if *failed < job.resources.retries.unwrap_or(0) && !self.store_broken {
+            *failed += 1;
+            let attempt = *failed + 1;
+            self.obs
+                .retrying(&graph.nodes[job.node].path, attempt, &error);
+            self.running += 1;
+            self.exec.submit(job);
             return;
         }
         for p in self.in_flight.remove(&job.key).unwrap_or_default() {
