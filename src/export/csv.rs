@@ -1,5 +1,6 @@
-//! Tiny RFC 4180 CSV writer (quoting as needed, LF line ends). A full `csv` crate is not
-//! needed for writing plain tables; reading CSV is not done here.
+//! Tiny RFC 4180 CSV writer (quoting as needed, LF line ends) and its reader
+//! ([`read_records`], for tables this writer wrote). A full `csv` crate is not needed for
+//! plain tables.
 
 /// Why a row was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -11,6 +12,48 @@ pub enum CsvError {
         given: usize,
         expected: usize,
     },
+}
+
+/// Splits RFC 4180 text (as [`CsvWriter`] writes it) into records, each with the line it
+/// starts on; `Err` is the line of a quoted field left open.
+pub fn read_records(text: &str) -> Result<Vec<(usize, Vec<String>)>, usize> {
+    let mut out = Vec::new();
+    let (mut rec, mut field) = (Vec::new(), String::new());
+    let (mut quoted, mut line, mut start) = (false, 1usize, 1usize);
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (quoted, c) {
+            (true, '"') if chars.peek() == Some(&'"') => {
+                chars.next();
+                field.push('"');
+            }
+            (true, '"') => quoted = false,
+            (true, c) => {
+                if c == '\n' {
+                    line += 1;
+                }
+                field.push(c);
+            }
+            (false, '"') if field.is_empty() => quoted = true,
+            (false, ',') => rec.push(std::mem::take(&mut field)),
+            (false, '\r') => {}
+            (false, '\n') => {
+                rec.push(std::mem::take(&mut field));
+                out.push((start, std::mem::take(&mut rec)));
+                line += 1;
+                start = line;
+            }
+            (false, c) => field.push(c),
+        }
+    }
+    if quoted {
+        return Err(start);
+    }
+    if !field.is_empty() || !rec.is_empty() {
+        rec.push(field);
+        out.push((start, rec));
+    }
+    Ok(out)
 }
 
 /// A CSV table under construction: a header, then rows of the same width.
@@ -98,5 +141,27 @@ mod tests {
             w.finish(),
             "name,value_mm\n\"a,b\",1.5\n\"say \"\"hi\"\"\",2\n\"two\nlines\",\" x\"\n"
         );
+    }
+
+    #[test]
+    fn the_reader_gives_back_what_the_writer_wrote_with_each_record_s_line() {
+        let rows = [
+            ["a,b", "1.5"],
+            ["say \"hi\"", ""],
+            ["two\nlines", " x"],
+            ["z", "3"],
+        ];
+        let mut w = CsvWriter::new(&["name", "value_mm"]);
+        for r in &rows {
+            w.row(r).unwrap();
+        }
+        let got = read_records(&w.finish()).unwrap();
+        let lines: Vec<usize> = got.iter().map(|(l, _)| *l).collect();
+        assert_eq!(lines, [1, 2, 3, 4, 6]);
+        assert_eq!(got[0].1, ["name", "value_mm"]);
+        for (r, (_, g)) in rows.iter().zip(&got[1..]) {
+            assert_eq!(g, r);
+        }
+        assert_eq!(read_records("a,\"open\nb\n"), Err(1));
     }
 }

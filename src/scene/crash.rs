@@ -454,7 +454,7 @@ fn tighten(sc: &mut CrashScene, s: &CrashSettings) -> Result<(f64, f64), CrashEr
     }
     let loads = std::mem::take(&mut w.body_loads);
     let belt = &mut w.belts[0];
-    let saved = belt.clone();
+    let (saved_points, saved_params) = (belt.points.clone(), belt.params.clone());
     for p in &mut belt.points {
         p.kind = match p.kind {
             PointKind::Slipring { .. } => PointKind::Slipring { friction: 0.0 },
@@ -489,12 +489,12 @@ fn tighten(sc: &mut CrashScene, s: &CrashSettings) -> Result<(f64, f64), CrashEr
     let belt = &mut w.belts[0];
     let webbing2 = belt.webbing_mm();
     belt.form_tension_kn = None;
-    for (p, q) in belt.points.iter_mut().zip(&saved.points) {
+    for (p, q) in belt.points.iter_mut().zip(&saved_points) {
         p.kind = q.kind.clone();
         p.payout_mm = 0.0;
         p.locked = false;
     }
-    belt.params = saved.params;
+    belt.params = saved_params;
     for sp in &mut belt.spans {
         for v in &mut sp.velocities {
             *v = V3::zeros();

@@ -196,6 +196,7 @@ impl CrashSettings {
                 self.contact_stiffness_kn_per_mm,
             ),
             ("strap_speed_mm_per_ms", self.strap_speed_mm_per_ms),
+            ("slack_window_ms", self.slack_window_ms),
             ("seatback_depth_mm", self.seatback_depth_mm),
             (
                 "chest_stiffness_kn_per_mm2",
@@ -224,7 +225,6 @@ impl CrashSettings {
             ("chest_zone_edge_deg", self.chest_zone_edge_deg),
             ("tighten_pull_kn", self.tighten_pull_kn),
             ("tighten_damping_per_ms", self.tighten_damping_per_ms),
-            ("slack_window_ms", self.slack_window_ms),
             ("slack_residual_mm", self.slack_residual_mm),
             (
                 "chest_damping_kn_ms_per_mm2",

@@ -164,55 +164,16 @@ pub struct Table {
     pub rows: BTreeMap<(String, String), Vec<String>>,
 }
 
-/// Splits RFC 4180 text (as [`crate::export::csv::CsvWriter`] writes it) into records.
-fn records(file: &str, text: &str) -> Result<Vec<(usize, Vec<String>)>, RegressError> {
-    let mut out = Vec::new();
-    let (mut rec, mut field) = (Vec::new(), String::new());
-    let (mut quoted, mut line, mut start) = (false, 1usize, 1usize);
-    let mut chars = text.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (quoted, c) {
-            (true, '"') if chars.peek() == Some(&'"') => {
-                chars.next();
-                field.push('"');
-            }
-            (true, '"') => quoted = false,
-            (true, c) => {
-                if c == '\n' {
-                    line += 1;
-                }
-                field.push(c);
-            }
-            (false, '"') if field.is_empty() => quoted = true,
-            (false, ',') => rec.push(std::mem::take(&mut field)),
-            (false, '\r') => {}
-            (false, '\n') => {
-                rec.push(std::mem::take(&mut field));
-                out.push((start, std::mem::take(&mut rec)));
-                line += 1;
-                start = line;
-            }
-            (false, c) => field.push(c),
-        }
-    }
-    if quoted {
-        return Err(RegressError::Csv {
-            file: file.into(),
-            line: start,
-            detail: "unterminated quoted field".into(),
-        });
-    }
-    if !field.is_empty() || !rec.is_empty() {
-        rec.push(field);
-        out.push((start, rec));
-    }
-    Ok(out)
-}
-
 impl Table {
     /// Parses a `metrics.csv`; `file` names it in errors.
     pub fn parse(file: &str, text: &str) -> Result<Table, RegressError> {
-        let mut recs = records(file, text)?.into_iter();
+        let mut recs = crate::export::csv::read_records(text)
+            .map_err(|line| RegressError::Csv {
+                file: file.into(),
+                line,
+                detail: "unterminated quoted field".into(),
+            })?
+            .into_iter();
         let header = recs.next().map(|(_, h)| h).unwrap_or_default();
         let col = |c: &str| {
             header

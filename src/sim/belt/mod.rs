@@ -128,8 +128,7 @@ pub struct Belt {
     /// belt draws taut over its obstacles at one tension without having to transport its
     /// slack to the retractor. Webbing is not conserved meanwhile: the resets act as a
     /// retractor at every element, their pull's work on the webbing taken in or paid out
-    /// booked in [`Belt::retractor_work_j`] and what the strain does not store in
-    /// [`Belt::dissipated_flow_j`].
+    /// booked in [`Belt::retractor_work_j`] (see `Belt::form`).
     pub form_tension_kn: Option<f64>,
     forces: Vec<Vec<V3>>,
     /// The dissipative share of `forces` (kN).
