@@ -27,6 +27,7 @@
 //! | `kinetic_j`, `external_work_j` | J | kinetic energy, work of gravity, pulse and retractor |
 //! | `shoulder_on_torso`, `lap_on_pelvis` | nodes | belt nodes touching the upper torso; the pelvis, abdomen or thighs |
 //! | `retractor_payout_mm` | mm | webbing paid out of the retractor |
+//! | `head_contact_kn` | kN | resultant contact force of the bench and the booster on the head (what a HIC spike struck) |
 //! | `sled_g` | g | the pulse: the bench frame's deceleration |
 
 use serde::{Deserialize, Serialize};
@@ -63,6 +64,9 @@ pub enum CrashFlag {
     LapBeltNeverLoaded,
     /// The shoulder belt never carried `belt_loaded_kn`.
     ShoulderBeltNeverLoaded,
+    /// The bench or the booster struck the head with more than `head_strike_kn`: its HIC
+    /// and accelerations are a blow's, not the belt's.
+    HeadStruckSeat,
     /// Tightening was still drawing webbing in when it ended: more than `slack_residual_mm`
     /// over its last `slack_window_ms`, so the crash starts with slack still coming out.
     BeltSlackAtStart,
@@ -78,6 +82,7 @@ impl CrashFlag {
             CrashFlag::LapBeltNeverLoaded => "lap-belt-never-loaded",
             CrashFlag::ShoulderBeltNeverLoaded => "shoulder-belt-never-loaded",
             CrashFlag::BeltSlackAtStart => "belt-slack-at-start",
+            CrashFlag::HeadStruckSeat => "head-struck-seat",
         }
     }
 }
@@ -610,6 +615,7 @@ pub fn crash(
         ("lap_on_pelvis", "nodes"),
         ("retractor_payout_mm", "mm"),
         ("sled_g", "g"),
+        ("head_contact_kn", "kN"),
     ]
     .iter()
     .map(|(n, u)| (n.to_string(), *u))
@@ -626,6 +632,12 @@ pub fn crash(
         .max(1.0) as usize;
     let (chest_obs, pelvis_obs) = (sc.chest_obstacles.clone(), sc.pelvis_obstacles.clone());
     let (lap_spans, shoulder_spans) = (sc.lap_spans.clone(), sc.shoulder_spans.clone());
+    // the head's colliders (every face of the crash world is the bench's or the booster's)
+    let head_colliders = {
+        let i = SegmentId::Head.index();
+        let first = ob.first_collider[i];
+        first..first + model.segments[i].shapes.len()
+    };
     let run = sc.world.run(&p, |w| {
         let pt = |h: BodyHandle, q: &V3| w.bodies[h].world_point(q);
         let vel = |h: BodyHandle, q: &V3| {
@@ -703,6 +715,12 @@ pub fn crash(
             count(&lap_spans, &pelvis_obs),
             retractor.payout_mm,
             pulse_g.at(w.time_ms),
+            w.pairs
+                .iter()
+                .filter(|pr| head_colliders.contains(&pr.collider))
+                .map(|pr| pr.force_kn)
+                .sum::<V3>()
+                .norm(),
         ];
         for (k, v) in row.iter().enumerate() {
             data[k].push(*v as f32);
@@ -776,6 +794,12 @@ pub fn crash(
     }
     if !(0..times.len()).any(|k| loaded(&sc.shoulder_spans, k)) {
         flags.push(CrashFlag::ShoulderBeltNeverLoaded);
+    }
+    if get("head_contact_kn")
+        .iter()
+        .any(|&f| f as f64 > s.head_strike_kn)
+    {
+        flags.push(CrashFlag::HeadStruckSeat);
     }
     if tighten_residual_mm > s.slack_residual_mm {
         flags.push(CrashFlag::BeltSlackAtStart);

@@ -130,6 +130,11 @@ pub struct CrashSettings {
     /// A belt counts as loaded above this tension (kN). estimate: well above the 14 N
     /// retractor pull, well below crash loads.
     pub belt_loaded_kn: f64,
+    /// The head counts as struck by the seat above this contact force (kN, flag
+    /// `head-struck-seat`). estimate: 1 kN, about 30 times the head's weight (a head
+    /// resting on a seatback is not struck), under the 2-5 kN of the blows that give a
+    /// HIC36 over 1000 to the 3.5 kg head (facts.md).
+    pub head_strike_kn: f64,
     /// Filter class of the belt loads the flags read (SAE J211: belt loads CFC 60, as the
     /// metrics' peak belt forces).
     pub belt_load_cfc: f64,
@@ -175,6 +180,7 @@ impl Default for CrashSettings {
             booster_ejection_mm: 250.0,
             belt_loaded_kn: 0.5,
             belt_load_cfc: 60.0,
+            head_strike_kn: 1.0,
         }
     }
 }
@@ -210,6 +216,7 @@ impl CrashSettings {
             ("booster_ejection_mm", self.booster_ejection_mm),
             ("belt_loaded_kn", self.belt_loaded_kn),
             ("belt_load_cfc", self.belt_load_cfc),
+            ("head_strike_kn", self.head_strike_kn),
         ];
         let non_negative = [
             ("gravity_mm_per_ms2", self.gravity_mm_per_ms2),

@@ -99,8 +99,8 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        15,
-        "bcf9869b9a69fe9dd70c16bb7ddda8cf0d7e5042b4500ed539818936d6db1996",
+        16,
+        "6fcafadaadaa7cfe47e2976906510a2542c3af1811fbb06011e9929ab99b6eb4",
     ),
     (
         "metrics",

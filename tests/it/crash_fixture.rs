@@ -48,15 +48,21 @@ pub fn inputs(spec: &BoosterSpec, anchor: LapAnchorChoice, rs: &RouteSettings) -
     }
 }
 
-/// The crash world of the reference booster with narrow lap guides and the fixed shoulder
-/// guide, routed with the forward anchors, under the nominal pulse at settings `cs`, before
-/// the belt's tightening; with the crash's integration parameters.
-pub fn reference_crash_scene(cs: &CrashSettings) -> (CrashScene, IntegrationParameters) {
+/// The reference booster with narrow lap guides and the fixed shoulder guide, settled and
+/// routed with the forward anchors.
+pub fn reference_inputs() -> Inputs {
     let s = super::route_fixture::spec(
         dag::booster::LapGuide::Narrow,
         dag::booster::ShoulderGuide::Fixed,
     );
-    let i = inputs(&s, LapAnchorChoice::Forward, &RouteSettings::default());
+    inputs(&s, LapAnchorChoice::Forward, &RouteSettings::default())
+}
+
+/// The crash world of the reference booster with narrow lap guides and the fixed shoulder
+/// guide, routed with the forward anchors, under the nominal pulse at settings `cs`, before
+/// the belt's tightening; with the crash's integration parameters.
+pub fn reference_crash_scene(cs: &CrashSettings) -> (CrashScene, IntegrationParameters) {
+    let i = reference_inputs();
     let pulse = Curve::new(Pulse::nominal_fmvss213().curve_points(cs.duration_ms)).unwrap();
     let sc = crash_scene(
         &i.model, &i.settled, &i.routed, &i.booster, &i.bench, &pulse, cs,

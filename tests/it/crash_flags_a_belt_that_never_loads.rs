@@ -3,23 +3,20 @@
 //! both `lap-belt-never-loaded` and `shoulder-belt-never-loaded`; the same variant under the
 //! nominal FMVSS 213 pulse loads both belts and has neither flag.
 
-use super::crash_fixture::{Inputs, inputs};
-use super::route_fixture::spec;
-use dag::booster::{LapGuide, ShoulderGuide};
+use super::crash_fixture::{Inputs, reference_inputs};
 use dag::crash::Pulse;
-use dag::scene::{CrashFlag, CrashSettings, LapAnchorChoice, RouteSettings, crash};
+use dag::scene::{CrashFlag, CrashSettings, crash};
 use dag::sim::Curve;
 
 #[test]
 fn a_belt_that_never_loads_is_flagged_and_a_loaded_one_is_not() {
-    let s = spec(LapGuide::Narrow, ShoulderGuide::Fixed);
     let Inputs {
         settled,
         routed,
         bench,
         booster,
         model,
-    } = inputs(&s, LapAnchorChoice::Forward, &RouteSettings::default());
+    } = reference_inputs();
     let never = [
         CrashFlag::LapBeltNeverLoaded,
         CrashFlag::ShoulderBeltNeverLoaded,

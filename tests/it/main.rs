@@ -1,5 +1,6 @@
 //! All integration tests in one binary (CI links the crate once); one module per behaviour,
 //! named for what it proves.
+
 mod artifact_encodings_are_pinned_to_their_stage_versions;
 mod ball_belt_fixture;
 mod belt_fixture;
@@ -19,6 +20,7 @@ mod common;
 mod crash_energy_accounting_closes;
 mod crash_fixture;
 mod crash_flags_a_belt_that_never_loads;
+mod crash_flags_a_head_struck_by_the_seat;
 mod crash_lap_belt_above_the_asis_submarines_and_one_at_it_does_not;
 mod crash_momentum_changes_by_the_external_impulse;
 mod crash_pulse_csv_errors_name_the_file_and_line;
