@@ -50,9 +50,56 @@
 use crate::booster::Retractor;
 use crate::export::keyword::{self, Deck, KeywordError, MatSeatbelt, Slipring, Value};
 use crate::export::vtk::{VtkError, VtkGrid};
-use crate::scene::{RouteSettings, Routed};
+use crate::scene::{CrashSettings, RouteSettings, Routed};
 use crate::sim::WebbingLaw;
 use Value::{Int, Real};
+
+/// The webbing the belt cards describe: its law, mass, element length and section.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Webbing {
+    /// Loading stiffness EA (kN per unit strain).
+    pub ea_kn: f64,
+    /// Unloading stiffness over EA (1: elastic; see `sim::BeltParams::backbone`).
+    pub unloading_ratio: f64,
+    pub mass_kg_per_mm: f64,
+    /// Target element length (mm), for LMIN.
+    pub element_length_mm: f64,
+    pub width_mm: f64,
+    pub thickness_mm: f64,
+}
+
+impl From<&RouteSettings> for Webbing {
+    /// The routing's elastic webbing.
+    fn from(s: &RouteSettings) -> Self {
+        Self {
+            ea_kn: s.webbing_ea_kn,
+            unloading_ratio: 1.0,
+            mass_kg_per_mm: s.webbing_mass_kg_per_mm,
+            element_length_mm: s.element_length_mm,
+            width_mm: s.webbing_width_mm,
+            thickness_mm: s.webbing_thickness_mm,
+        }
+    }
+}
+
+impl From<&CrashSettings> for Webbing {
+    /// The crash's hysteretic webbing.
+    fn from(s: &CrashSettings) -> Self {
+        Self {
+            ea_kn: s.webbing_ea_kn,
+            unloading_ratio: s.webbing_unloading_ratio,
+            mass_kg_per_mm: s.webbing_mass_kg_per_mm,
+            element_length_mm: s.element_length_mm,
+            width_mm: s.webbing_width_mm,
+            thickness_mm: s.webbing_thickness_mm,
+        }
+    }
+}
+
+/// Strain of the first non-zero point of a hysteretic webbing's loading curve: LS-DYNA
+/// takes that point's load as the yield below which the webbing unloads along its loading
+/// curve, so it sits low (0.1 %: 0.14 kN at the default EA) and hysteresis acts from there.
+pub const YIELD_STRAIN: f64 = 0.001;
 
 /// Engineering strain up to which the webbing load curve is written: 20 %, beyond any strain
 /// the belt reaches (the default EA stretches 7 % at 10 kN). LS-DYNA extrapolates a curve
@@ -251,14 +298,20 @@ fn spc_row(nid: u32) -> Vec<(&'static str, Value)> {
 /// per element, one `*ELEMENT_SEATBELT_SLIPRING` block (both cards) per slipring point, the
 /// retractor with its locking sensor and curve, and the anchor constraints.
 ///
-/// `s` gives the webbing (EA, mass per length, width and thickness for contact, the target
-/// element length for LMIN); `retractor` the spool force and the lock payout.
+/// `w` gives the webbing (EA and its unloading ratio, mass per length, width and thickness
+/// for contact, the target element length for LMIN); `retractor` the spool force and the
+/// lock payout.
 ///
 /// Fields set (blank fields take LS-DYNA's defaults):
 /// - `*DEFINE_CURVE` (webbing): load (kN) against engineering strain, `(0, 0)` and
-///   `(CURVE_MAX_STRAIN, EA * CURVE_MAX_STRAIN)` of the linear law `s.webbing_ea_kn`;
-/// - `*MAT_SEATBELT`: MPUL = `s.webbing_mass_kg_per_mm`, LLCID = ULCID = that curve (elastic
-///   unloading, as the embedded law), LMIN = [`LMIN_FRACTION`] x `s.element_length_mm`;
+///   `(CURVE_MAX_STRAIN, EA * CURVE_MAX_STRAIN)` of the linear law `w.ea_kn`, with a first
+///   point at [`YIELD_STRAIN`] when the webbing is hysteretic;
+/// - `*DEFINE_CURVE` (unloading, hysteretic webbing only): `(0, 0)` and
+///   `(CURVE_MAX_STRAIN / k, EA * CURVE_MAX_STRAIN)`, `k = w.unloading_ratio` times steeper
+///   (LS-DYNA shifts it along the strain to the largest load reached, as the embedded law);
+/// - `*MAT_SEATBELT`: MPUL = `w.mass_kg_per_mm`, LLCID = the loading curve, ULCID = the
+///   unloading curve (the loading one for elastic webbing: below the curve's first non-zero
+///   point LS-DYNA unloads along it), LMIN = [`LMIN_FRACTION`] x `w.element_length_mm`;
 /// - `*SECTION_SEATBELT`: AREA = width x thickness, THICK = thickness (used by contact only);
 /// - `*ELEMENT_SEATBELT`: SBRID 0 on every element (the retractor names its element itself),
 ///   SLEN = the element's slack (module doc, "Initial state");
@@ -278,7 +331,7 @@ fn spc_row(nid: u32) -> Vec<(&'static str, Value)> {
 pub fn belt_cards(
     deck: &mut Deck,
     routed: &Routed,
-    s: &RouteSettings,
+    w: &Webbing,
     retractor: &Retractor,
     ids: &BeltIds,
 ) -> Result<(), BeltExportError> {
@@ -295,6 +348,12 @@ pub fn belt_cards(
     let nid = |i: usize| ids.first_node + i as u32;
     let eid = |i: usize| ids.first_element + i as u32;
     let (load_curve, retractor_curve) = (ids.first_curve, ids.first_curve + 1);
+    let hysteretic = w.unloading_ratio > 1.0;
+    let unload_curve = if hysteretic {
+        ids.first_curve + 2
+    } else {
+        load_curve
+    };
 
     deck.comment(&format!(
         "routed belt (pipeline step 5): {} points, {} spans, {} elements,\n\
@@ -309,34 +368,50 @@ pub fn belt_cards(
     ));
 
     // -- material, section, parts
-    let law = WebbingLaw::Linear {
-        ea_kn: s.webbing_ea_kn,
-    };
-    let pts_curve: Vec<(f64, f64)> = law
+    let law = WebbingLaw::Linear { ea_kn: w.ea_kn };
+    let mut pts_curve: Vec<(f64, f64)> = law
         .points(CURVE_MAX_STRAIN)
         .iter()
         .map(|p| (p[0], p[1]))
         .collect();
-    deck.comment(&format!(
-        "webbing load (kN) vs engineering strain: linear, EA = {:.3} kN\n\
-         (RouteSettings) to {} strain; the same curve unloads (elastic: no\n\
-         point below it is taken as yield)",
-        s.webbing_ea_kn, CURVE_MAX_STRAIN
-    ));
+    if hysteretic {
+        pts_curve.insert(1, (YIELD_STRAIN, w.ea_kn * YIELD_STRAIN));
+        deck.comment(&format!(
+            "webbing load (kN) vs engineering strain: linear, EA = {:.3} kN to {}\n\
+             strain, yield at its first point ({} strain); it unloads along the\n\
+             next curve, {} times steeper, shifted to the largest load reached",
+            w.ea_kn, CURVE_MAX_STRAIN, YIELD_STRAIN, w.unloading_ratio
+        ));
+    } else {
+        deck.comment(&format!(
+            "webbing load (kN) vs engineering strain: linear, EA = {:.3} kN\n\
+             to {} strain; the same curve unloads (elastic: no\n\
+             point below it is taken as yield)",
+            w.ea_kn, CURVE_MAX_STRAIN
+        ));
+    }
     deck.define_curve(load_curve, "webbing load (kN) vs strain", &pts_curve);
-    let lmin = LMIN_FRACTION * s.element_length_mm;
+    if hysteretic {
+        let top = w.ea_kn * CURVE_MAX_STRAIN;
+        deck.define_curve(
+            unload_curve,
+            "webbing unloading (kN) vs strain",
+            &[(0.0, 0.0), (CURVE_MAX_STRAIN / w.unloading_ratio, top)],
+        );
+    }
+    let lmin = LMIN_FRACTION * w.element_length_mm;
     deck.comment(&format!(
         "MPUL: webbing mass per length (kg/mm); LMIN = {LMIN_FRACTION} x the\n\
          {} mm target element length",
-        s.element_length_mm
+        w.element_length_mm
     ));
     deck.mat_seatbelt(
         "belt webbing",
         &MatSeatbelt {
             mid: ids.material,
-            mpul_kg_per_mm: s.webbing_mass_kg_per_mm,
+            mpul_kg_per_mm: w.mass_kg_per_mm,
             llcid: load_curve,
-            ulcid: load_curve,
+            ulcid: unload_curve,
             lmin_mm: lmin,
         },
     );
@@ -345,8 +420,8 @@ pub fn belt_cards(
         "SECTION_SEATBELT",
         &[&[
             ("secid", Int(ids.section.into())),
-            ("area", Real(s.webbing_width_mm * s.webbing_thickness_mm)),
-            ("thick", Real(s.webbing_thickness_mm)),
+            ("area", Real(w.width_mm * w.thickness_mm)),
+            ("thick", Real(w.thickness_mm)),
         ]],
     )?;
     deck.part(ids.part, "belt webbing", ids.section, ids.material);
@@ -587,12 +662,12 @@ pub fn belt_cards(
 /// (booster-held points fixed in space and marked `$ USER:`).
 pub fn belt_deck(
     routed: &Routed,
-    settings: &RouteSettings,
+    webbing: &Webbing,
     retractor: &Retractor,
     title: &str,
 ) -> Result<String, BeltExportError> {
     let mut d = Deck::new(title);
-    belt_cards(&mut d, routed, settings, retractor, &BeltIds::default())?;
+    belt_cards(&mut d, routed, webbing, retractor, &BeltIds::default())?;
     Ok(d.try_finish()?)
 }
 

@@ -8,9 +8,10 @@
 //! It defines no model of its own: it `*INCLUDE`s the model in its settled state
 //! ([`CrashDeckInput::model_includes`], in order: typically the settling run's springback
 //! file `dynain` with the part, section and material decks it re-meshes, i.e. the position
-//! stage's placement deck and the booster stage's deck), then the routed belt cards written
-//! by the route stage's exporter ([`CrashDeckInput::belt_include`], `<node>.k` of
-//! `design-*/route-*`). Its own cards: the sled pulse and gravity as body loads, the
+//! stage's placement deck and the booster stage's deck), then the routed belt's cards with
+//! the crash's webbing (its hysteresis as `*MAT_SEATBELT`'s unloading curve) that the crash
+//! node writes beside it ([`CrashDeckInput::belt_include`], `<node>.belt.k`, the belt deck
+//! exporter's cards). Its own cards: the sled pulse and gravity as body loads, the
 //! controls, the output requests and the history nodes of the metric landmarks.
 //!
 //! # The pulse's sign
@@ -98,7 +99,7 @@ pub struct CrashDeckInput {
     pub title: String,
     /// The model in its settled state, `*INCLUDE`d in this order (module doc).
     pub model_includes: Vec<String>,
-    /// The routed belt cards (the route stage's exported `<node>.k`).
+    /// The routed belt's cards (the crash node's `<node>.belt.k`).
     pub belt_include: String,
     /// The sled pulse.
     pub pulse: Pulse,

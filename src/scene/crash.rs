@@ -310,10 +310,15 @@ pub fn crash_scene(
             via.len()
         )));
     }
+    // hysteresis: loading along EA, unloading and reloading `webbing_unloading_ratio`
+    // times stiffer from the largest load reached
     let params = BeltParams {
         law: WebbingLaw::Linear {
-            ea_kn: s.webbing_ea_kn,
+            ea_kn: s.webbing_ea_kn * s.webbing_unloading_ratio,
         },
+        backbone: (s.webbing_unloading_ratio > 1.0).then_some(WebbingLaw::Linear {
+            ea_kn: s.webbing_ea_kn,
+        }),
         mass_per_length_kg_per_mm: s.webbing_mass_kg_per_mm,
         mass_scale: s.belt_mass_scale,
         element_length_mm: s.element_length_mm,
@@ -336,12 +341,13 @@ pub fn crash_scene(
     // paper Fig. A15: the excess webbing is left in the retractor; every span is trimmed to
     // its routed path at the retractor's pretension (a routed span may still hold slack
     // its sliprings' friction kept from the retractor)
-    let strain0 = (routed.pretension_kn / s.webbing_ea_kn).max(0.0);
+    let strain0 = (routed.pretension_kn / belt.params.law.max_ea_kn()).max(0.0);
     for sp in &mut belt.spans {
         for l in &mut sp.l0 {
             *l /= 1.0 + strain0;
         }
     }
+    belt.virgin_on_backbone();
     let added_belt_mass_kg =
         belt.webbing_mm() * s.webbing_mass_kg_per_mm * (s.belt_mass_scale - 1.0);
     let names: Vec<&str> = routed.points.iter().map(|p| p.name.as_str()).collect();

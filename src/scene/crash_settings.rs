@@ -27,8 +27,19 @@ pub struct CrashSettings {
     /// Webbing stiffness EA (kN per unit strain). estimate, as routing: facts.md's common
     /// choice of 6-8 % elongation at 10 kN; 7 % gives 142.9 kN.
     pub webbing_ea_kn: f64,
+    /// Webbing hysteresis: the unloading (and reloading) stiffness over the loading `EA`,
+    /// from the largest load reached (LS-DYNA `*MAT_SEATBELT`'s unloading curve `ULCID`, as
+    /// a line shifted to the loading curve). A webbing loaded and unloaded gives back
+    /// `1 / ratio` of the work it took. estimate: 3; the belt models of dummy sled
+    /// simulations unload along curves several times steeper than they load (webbing keeps
+    /// a set after a crash load); 1 is elastic webbing.
+    pub webbing_unloading_ratio: f64,
     /// Webbing mass per length (kg/mm). estimate, as routing: ~60 g/m polyester webbing.
     pub webbing_mass_kg_per_mm: f64,
+    /// Webbing width (mm), the section of the exported LS-DYNA belt (`*SECTION_SEATBELT`
+    /// AREA, contact only). facts.md: FMVSS 209 asks at least 46 mm where it touches the
+    /// occupant; production webbing is about 47 mm (as routing).
+    pub webbing_width_mm: f64,
     /// Webbing thickness (mm); nodes contact at half of it. estimate, as routing.
     pub webbing_thickness_mm: f64,
     /// Target belt element length in the crash (mm). estimate: 25 mm, the routed path is
@@ -148,6 +159,8 @@ impl Default for CrashSettings {
             frame_interval_ms: 5.0,
             gravity_mm_per_ms2: 9.81e-3,
             webbing_ea_kn: 10.0 / 0.07,
+            webbing_unloading_ratio: 3.0,
+            webbing_width_mm: 47.0,
             webbing_mass_kg_per_mm: 6.0e-5,
             webbing_thickness_mm: 1.2,
             element_length_mm: 25.0,
@@ -193,8 +206,10 @@ impl CrashSettings {
             ("history_interval_ms", self.history_interval_ms),
             ("frame_interval_ms", self.frame_interval_ms),
             ("webbing_ea_kn", self.webbing_ea_kn),
+            ("webbing_unloading_ratio", self.webbing_unloading_ratio),
             ("webbing_mass_kg_per_mm", self.webbing_mass_kg_per_mm),
             ("webbing_thickness_mm", self.webbing_thickness_mm),
+            ("webbing_width_mm", self.webbing_width_mm),
             ("element_length_mm", self.element_length_mm),
             ("belt_mass_scale", self.belt_mass_scale),
             (
@@ -239,6 +254,13 @@ impl CrashSettings {
             ),
         ];
         super::number_checks::check_numbers(&positive, &non_negative)?;
+        if self.webbing_unloading_ratio < 1.0 {
+            return Err((
+                "webbing_unloading_ratio".into(),
+                self.webbing_unloading_ratio,
+                "must be >= 1 (webbing unloads at least as stiffly as it loads)",
+            ));
+        }
         if self.dt_safety > 1.0 {
             return Err(("dt_safety".into(), self.dt_safety, "must be <= 1"));
         }

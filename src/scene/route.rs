@@ -496,6 +496,7 @@ pub fn route(
         law: WebbingLaw::Linear {
             ea_kn: s.webbing_ea_kn,
         },
+        backbone: None,
         mass_per_length_kg_per_mm: s.webbing_mass_kg_per_mm,
         mass_scale: s.mass_scale,
         element_length_mm: s.element_length_mm,

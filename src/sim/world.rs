@@ -43,6 +43,8 @@ pub struct Energies {
     pub dissipated_belt_nodes_j: f64,
     /// Taken by the flow through rings and retractors (capstan friction, remeshing).
     pub dissipated_belt_flow_j: f64,
+    /// Taken by the webbing's hysteresis (yield onto its loading curve).
+    pub dissipated_belt_hysteresis_j: f64,
     /// Gravity and body loads, prescribed bodies, the retractors.
     pub external_work_j: f64,
 }
@@ -57,6 +59,7 @@ impl Energies {
             + self.dissipated_bodies_j
             + self.dissipated_belt_nodes_j
             + self.dissipated_belt_flow_j
+            + self.dissipated_belt_hysteresis_j
     }
 }
 
@@ -227,6 +230,7 @@ impl World {
             b.retractor_work_j = 0.0;
             b.dissipated_nodes_j = 0.0;
             b.dissipated_flow_j = 0.0;
+            b.dissipated_hysteresis_j = 0.0;
         }
         self.prepared = false;
     }
@@ -693,6 +697,11 @@ impl World {
             dissipated_bodies_j: self.dissipated_bodies_j,
             dissipated_belt_nodes_j: self.belts.iter().map(|b| b.dissipated_nodes_j).sum(),
             dissipated_belt_flow_j: self.belts.iter().map(|b| b.dissipated_flow_j).sum(),
+            dissipated_belt_hysteresis_j: self
+                .belts
+                .iter()
+                .map(|b| b.dissipated_hysteresis_j)
+                .sum(),
             external_work_j: self.external_work_j(),
         }
     }

@@ -71,7 +71,7 @@ pub struct CrashStage;
 
 impl DomainStage for CrashStage {
     const NAME: &'static str = "crash";
-    const VERSION: u32 = 16;
+    const VERSION: u32 = 17;
     const DESCRIBE: &'static str = "step 6: FMVSS 213 frontal crash of the settled occupant, booster and routed belt (embedded solver)";
     const INPUTS: &'static [&'static str] =
         &["settled", "routed", "booster", "bench", "occupant", "pulse"];
@@ -139,7 +139,15 @@ impl DomainStage for CrashStage {
         let booster: Booster = accepted_input(inputs, "booster")?;
         let bench = Bench::decode(inputs.one("bench")?).map_err(StageError::msg)?;
         let pulse = PulseArtifact::decode(inputs.one("pulse")?).map_err(StageError::msg)?;
-        super::files::write_crashed(node, &crashed, &occ.model, &booster, &bench, &pulse, s, dir)
-            .map(Some)
+        let routed: Routed = accepted_input(inputs, "routed")?;
+        let a = super::files::CrashedArtifacts {
+            crashed: &crashed,
+            routed: &routed,
+            model: &occ.model,
+            booster: &booster,
+            bench: &bench,
+            pulse: &pulse,
+        };
+        super::files::write_crashed(node, &a, s, dir).map(Some)
     }
 }

@@ -185,7 +185,7 @@ pub fn write_routed(
     let vtk = belt_vtk(routed).map_err(|e| StageError::msg(e.to_string()))?;
     let deck = belt_deck(
         routed,
-        settings,
+        &settings.into(),
         &bench.retractor,
         &format!("dag {node}: routed belt"),
     )
@@ -234,16 +234,33 @@ const HISTORY_PLACEHOLDERS: [(&str, u32); 8] = [
 /// names (`<dir>/settle` -> `<dir>_settle.k`, the routed belt `<dir>/route-<anchor>` ->
 /// `<dir>_route-<anchor>.k`), so export those to the same directory.
 #[allow(clippy::too_many_arguments)]
+/// What a crash node's files are written from: its result and its inputs.
+pub struct CrashedArtifacts<'a> {
+    pub crashed: &'a crate::scene::Crashed,
+    pub routed: &'a crate::scene::Routed,
+    pub model: &'a OccupantModel,
+    pub booster: &'a Booster,
+    pub bench: &'a Bench,
+    pub pulse: &'a super::pulse::PulseArtifact,
+}
+
+/// A crash node's files: kinematics frames, excursion and belt-force plots, the channels
+/// (CSV), its own belt deck (the routed belt with the crash's hysteretic webbing) and the
+/// final-simulation deck that includes it.
 pub fn write_crashed(
     node: &str,
-    crashed: &crate::scene::Crashed,
-    model: &OccupantModel,
-    booster: &Booster,
-    bench: &Bench,
-    pulse: &super::pulse::PulseArtifact,
+    a: &CrashedArtifacts<'_>,
     settings: &crate::scene::CrashSettings,
     dir: &Path,
 ) -> Result<Vec<PathBuf>, StageError> {
+    let CrashedArtifacts {
+        crashed,
+        routed,
+        model,
+        booster,
+        bench,
+        pulse,
+    } = *a;
     use crate::export::crash::crash_frames_svg;
     use crate::export::crash_deck::{CrashDeckInput, CrashDeckSettings, CrashIds, crash_deck};
     use crate::export::plot::{Series, line_chart};
@@ -307,10 +324,17 @@ pub fn write_crashed(
         row.extend(crashed.channels.iter().map(|c| format!("{}", c.values[k])));
         csv.row(&row).map_err(|e| StageError::msg(e.to_string()))?;
     }
+    let belt = crate::export::belt_deck::belt_deck(
+        routed,
+        &settings.into(),
+        &bench.retractor,
+        &format!("dag {node}: routed belt, crash webbing"),
+    )
+    .map_err(|e| StageError::msg(e.to_string()))?;
     let deck = crash_deck(&CrashDeckInput {
         title: format!("dag {node}: FMVSS 213 frontal crash"),
         model_includes: vec![format!("{}.k", sibling("settle"))],
-        belt_include: format!("{}.k", sibling(&format!("route-{}", crashed.lap_anchor))),
+        belt_include: format!("{s}.belt.k"),
         pulse: pulse.pulse.clone(),
         history_nodes: HISTORY_PLACEHOLDERS
             .iter()
@@ -330,6 +354,7 @@ pub fn write_crashed(
         write(dir, format!("{s}.excursions.svg"), &excursions)?,
         write(dir, format!("{s}.belt.svg"), &belt_chart)?,
         write(dir, format!("{s}.channels.csv"), &csv.finish())?,
+        write(dir, format!("{s}.belt.k"), &belt)?,
         write(dir, format!("{s}.k"), &deck)?,
     ])
 }

@@ -29,7 +29,7 @@ pub struct MetricsStage;
 
 impl DomainStage for MetricsStage {
     const NAME: &'static str = "metrics";
-    const VERSION: u32 = 15;
+    const VERSION: u32 = 16;
     const DESCRIBE: &'static str = "step 7: excursions, submarining, HIC36, chest, belt peaks and FMVSS 213 pass/fail of a crash run";
     const INPUTS: &'static [&'static str] = &["crashed", "bench"];
     const OUTPUTS: &'static [&'static str] = &["metrics"];

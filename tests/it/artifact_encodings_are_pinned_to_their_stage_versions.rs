@@ -99,14 +99,14 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        16,
-        "6fcafadaadaa7cfe47e2976906510a2542c3af1811fbb06011e9929ab99b6eb4",
+        17,
+        "916b22657744126d6e924c9f851f4c2c2fac4680bb155ac5e3952ba58ac53a82",
     ),
     (
         "metrics",
         "metrics",
-        15,
-        "fca896e74dc61d72e41cb94223a19218042ca01a00cd093850ea7cbd21e58f28",
+        16,
+        "d5eb7ae978c058baf57bbbacf5016c450bc77713b9717e7796146e92a6e8adeb",
     ),
     (
         "pulse",

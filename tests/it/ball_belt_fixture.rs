@@ -23,6 +23,7 @@ pub fn ball_and_belt(le: f64) -> (World, BodyHandle) {
     let b = w.add_body(ball);
     let params = BeltParams {
         law: WebbingLaw::Linear { ea_kn: 142.9 },
+        backbone: None,
         mass_per_length_kg_per_mm: 6e-5,
         mass_scale: 4.0,
         element_length_mm: le,

@@ -204,6 +204,11 @@ pub fn settings() -> RouteSettings {
     RouteSettings::default()
 }
 
+/// The routing's (elastic) webbing as the belt deck describes it.
+pub fn webbing() -> dag::export::belt_deck::Webbing {
+    (&settings()).into()
+}
+
 pub fn retractor() -> Retractor {
     Retractor::default()
 }

@@ -49,7 +49,7 @@ fn belt_deck_parses_clean_and_reads_back_nodes_and_elements() {
     let r = belt_fixture::routed();
     let text = belt_deck(
         &r,
-        &belt_fixture::settings(),
+        &belt_fixture::webbing(),
         &belt_fixture::retractor(),
         "belt test",
     )

@@ -6,13 +6,7 @@ use crate::belt_fixture;
 use dag::export::belt_deck::{BeltExportError, belt_deck, belt_vtk};
 
 fn refused(r: &dag::scene::Routed) -> String {
-    let e = belt_deck(
-        r,
-        &belt_fixture::settings(),
-        &belt_fixture::retractor(),
-        "t",
-    )
-    .unwrap_err();
+    let e = belt_deck(r, &belt_fixture::webbing(), &belt_fixture::retractor(), "t").unwrap_err();
     assert!(belt_vtk(r).is_err());
     match e {
         BeltExportError::Inconsistent(m) => m,

@@ -15,7 +15,7 @@ fn sliprings_and_retractor_sit_between_the_right_elements() {
     let r = belt_fixture::routed();
     let text = belt_deck(
         &r,
-        &belt_fixture::settings(),
+        &belt_fixture::webbing(),
         &belt_fixture::retractor(),
         "belt test",
     )

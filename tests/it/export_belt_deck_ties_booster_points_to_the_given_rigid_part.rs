@@ -13,7 +13,7 @@ fn deck_text(ids: &BeltIds) -> String {
     belt_cards(
         &mut d,
         &belt_fixture::routed(),
-        &belt_fixture::settings(),
+        &belt_fixture::webbing(),
         &belt_fixture::retractor(),
         ids,
     )

@@ -30,7 +30,7 @@ fn each_span_keeps_its_webbing() {
         assert!((els[0].length_mm - els[1].length_mm).abs() > 0.1);
     }
 
-    let s = belt_fixture::settings();
+    let s = belt_fixture::webbing();
     let text = belt_deck(&r, &s, &belt_fixture::retractor(), "belt test").unwrap();
     let (_dir, deck) = belt_fixture::parsed(&text);
     let els = deck.table("ELEMENT_SEATBELT").unwrap();
@@ -58,7 +58,7 @@ fn each_span_keeps_its_webbing() {
     // material: mass per length, load curve slope EA, unloading on the same curve
     let mat = deck.keywords("MAT_SEATBELT").next().unwrap();
     let f = |n: &str| mat.field(n).unwrap();
-    assert_eq!(f("MPUL").as_f64(), Some(s.webbing_mass_kg_per_mm));
+    assert_eq!(f("MPUL").as_f64(), Some(s.mass_kg_per_mm));
     let lc = f("LLCID").as_i64().unwrap();
     assert_eq!(f("ULCID").as_i64(), Some(lc));
     let curve = deck
@@ -76,5 +76,5 @@ fn each_span_keeps_its_webbing() {
     assert_eq!(pts[0], (0.0, 0.0));
     let (e, t) = pts[pts.len() - 1];
     assert_eq!(e, CURVE_MAX_STRAIN);
-    assert!((t / e - s.webbing_ea_kn).abs() < 1e-6 * s.webbing_ea_kn);
+    assert!((t / e - s.ea_kn).abs() < 1e-6 * s.ea_kn);
 }

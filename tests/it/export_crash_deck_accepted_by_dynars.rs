@@ -1,7 +1,8 @@
 //! The LS-DYNA final-simulation deck, including a placed stand-in seed model (the position
-//! stage's `*INCLUDE_TRANSFORM` deck), the booster stage's deck and the routed belt deck
-//! (the real writers), is read by the independent parser `dynars` with every include
-//! resolved and no errors; the pulse curve's points read back as the pulse (zero-padded to
+//! stage's `*INCLUDE_TRANSFORM` deck), the booster stage's deck and the routed belt deck with
+//! the crash's hysteretic webbing (the real writers), is read by the independent parser
+//! `dynars` with every include resolved and no errors; `*MAT_SEATBELT` loads along EA from a
+//! 0.1 % yield point and unloads along a curve `webbing_unloading_ratio` times steeper; the pulse curve's points read back as the pulse (zero-padded to
 //! the 120 ms end), `*LOAD_BODY_X` takes it with SF = +g (occupant thrown towards -X),
 //! gravity is `*LOAD_BODY_Z` on its own constant curve, and the termination time, output
 //! requests and history node ids are the input's.
@@ -16,7 +17,7 @@ use dag::export::crash_deck::{CrashDeckInput, CrashDeckSettings, CrashIds, crash
 use dag::export::keyword::Deck;
 use dag::occupant::export::transform_deck;
 use dag::occupant::{OccupantModel, OccupantSettings, PositionSettings, catalog, position};
-use dag::scene::seat_geometry;
+use dag::scene::{CrashSettings, seat_geometry};
 use dynars::deck::parse_deck;
 
 /// Landmark nodes of a stand-in seed model: (name, id).
@@ -86,9 +87,10 @@ fn crash_deck_parses_clean_and_reads_back_the_pulse() {
         "booster.k",
         &booster_deck(&meshed, &bench, "booster").unwrap(),
     );
+    let cs = CrashSettings::default();
     let belt = belt_deck(
         &belt_fixture::routed(),
-        &belt_fixture::settings(),
+        &(&cs).into(),
         &belt_fixture::retractor(),
         "belt",
     )
@@ -135,6 +137,31 @@ fn crash_deck_parses_clean_and_reads_back_the_pulse() {
     ] {
         assert!(files.iter().any(|g| g == f), "{f} not read: {files:?}");
     }
+
+    // the webbing: loading curve with its yield point, unloading k times steeper
+    let (load, unload) = (
+        field(&deck, "MAT_SEATBELT", "LLCID"),
+        field(&deck, "MAT_SEATBELT", "ULCID"),
+    );
+    assert_ne!(
+        load, unload,
+        "hysteretic webbing unloads along its own curve"
+    );
+    let ea = cs.webbing_ea_kn;
+    let l = curve(&deck, load as u32);
+    assert_eq!(l.len(), 3);
+    assert!((l[1][0] - 0.001).abs() < 1e-12 && (l[1][1] / (ea * 0.001) - 1.0).abs() < 1e-4);
+    assert!(
+        (l[2][1] / l[2][0] / ea - 1.0).abs() < 1e-4,
+        "loading slope EA"
+    );
+    let u = curve(&deck, unload as u32);
+    let k = cs.webbing_unloading_ratio;
+    assert_eq!(u.len(), 2);
+    assert!(
+        (u[1][1] / u[1][0] / (k * ea) - 1.0).abs() < 1e-4,
+        "unloading slope k EA: {u:?}"
+    );
 
     // the pulse: LOAD_BODY_X on the pulse curve with SF = +G, points as given, padded
     let ids = CrashIds::default();

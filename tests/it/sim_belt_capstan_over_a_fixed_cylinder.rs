@@ -56,6 +56,7 @@ fn drag(mu: f64) -> f64 {
     };
     let params = BeltParams {
         law: WebbingLaw::Linear { ea_kn: 100.0 },
+        backbone: None,
         mass_per_length_kg_per_mm: 6e-5,
         mass_scale: 1.0,
         element_length_mm: 5.0,

@@ -52,6 +52,7 @@ fn form_finding_draws_a_slack_belt_taut_over_a_cylinder() {
     };
     let params = BeltParams {
         law: WebbingLaw::Linear { ea_kn: 100.0 },
+        backbone: None,
         mass_per_length_kg_per_mm: 6e-5,
         mass_scale: 4.0,
         element_length_mm: 5.0,

@@ -15,6 +15,7 @@ const F: f64 = 0.05; // spool force, kN
 pub(crate) fn params() -> BeltParams {
     BeltParams {
         law: WebbingLaw::Linear { ea_kn: 100.0 },
+        backbone: None,
         mass_per_length_kg_per_mm: 6e-5,
         mass_scale: 1.0,
         element_length_mm: 10.0,

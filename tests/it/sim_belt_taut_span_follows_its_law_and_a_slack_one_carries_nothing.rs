@@ -15,6 +15,7 @@ const RHO: f64 = 6e-5;
 fn params() -> BeltParams {
     BeltParams {
         law: WebbingLaw::Linear { ea_kn: EA },
+        backbone: None,
         mass_per_length_kg_per_mm: RHO,
         mass_scale: 100.0,
         element_length_mm: 10.0,

@@ -228,6 +228,7 @@ mod tests {
         ];
         let params = BeltParams {
             law: crate::sim::WebbingLaw::Linear { ea_kn: 100.0 },
+            backbone: None,
             mass_per_length_kg_per_mm: 6e-5,
             mass_scale: 1.0,
             element_length_mm: 8.0,

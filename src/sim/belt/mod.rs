@@ -49,7 +49,16 @@ const SPLIT_PART_MIN: f64 = 0.8;
 /// Webbing properties and the numerical settings of a belt.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BeltParams {
+    /// The elastic law: element forces, the flows through the rings, the stored energy and
+    /// the stable step use it. With a `backbone` it is the unloading (and reloading) line.
     pub law: WebbingLaw,
+    /// Hysteresis (LS-DYNA `*MAT_SEATBELT` with an unloading curve): the loading curve of
+    /// the webbing against the strain of its virgin material ([`Span::virgin`]). An element
+    /// whose elastic tension would exceed it yields onto it, its unstretched length set so
+    /// that it carries the loading curve's tension (a permanent set); below it, it unloads
+    /// and reloads along `law`. The strain energy a yield gives up is
+    /// [`Belt::dissipated_hysteresis_j`]. `None`: elastic webbing.
+    pub backbone: Option<WebbingLaw>,
     /// Mass per length (kg/mm).
     pub mass_per_length_kg_per_mm: f64,
     /// Inertia multiplier on the node masses (1 for dynamics; larger for quasi-static runs).
@@ -86,6 +95,10 @@ pub struct Span {
     pub l0: Vec<f64>,
     /// Tension of each element at the last step (kN).
     pub tension: Vec<f64>,
+    /// Virgin length of each element's webbing (mm): what its `l0` was before any yield on
+    /// the `backbone` (equal to `l0` for elastic webbing, where it is not used). Webbing a
+    /// flow moves into an element takes that element's ratio `l0 / virgin`.
+    pub virgin: Vec<f64>,
     /// Obstacle each node pressed hardest at the last step and its depth (mm).
     pub contact: Vec<Option<(usize, f64)>>,
 }
@@ -123,6 +136,9 @@ pub struct Belt {
     /// energy the massless flow gives up beyond the retractor's work (capstan friction,
     /// remeshing).
     pub dissipated_flow_j: f64,
+    /// Energy (J) the webbing's hysteresis took so far: the strain energy its elements gave
+    /// up yielding onto the `backbone`.
+    pub dissipated_hysteresis_j: f64,
     /// Form finding (quasi-static tightening): while set, after each flow every element's
     /// unstretched length is reset to carry this tension (kN) at its current length, so the
     /// belt draws taut over its obstacles at one tension without having to transport its
@@ -157,6 +173,10 @@ impl Belt {
             .law
             .validate()
             .map_err(|e| SimError::BadModel(format!("belt {name}: {e}")))?;
+        if let Some(bb) = &params.backbone {
+            bb.validate()
+                .map_err(|e| SimError::BadModel(format!("belt {name} backbone: {e}")))?;
+        }
         for p in &mut points {
             let a = bodies[p.body].world_point(&p.local_mm);
             p.position_mm = a;
@@ -198,6 +218,7 @@ impl Belt {
             external_force_kn: V3::zeros(),
             dissipated_nodes_j: 0.0,
             dissipated_flow_j: 0.0,
+            dissipated_hysteresis_j: 0.0,
             form_tension_kn: None,
             zone_depth_mm: vec![0.0; obstacles_len],
             forces,
@@ -456,6 +477,59 @@ impl Belt {
         e
     }
 
+    /// Every element's virgin length set so that it lies on the backbone at the tension it
+    /// carries now (a belt put on or form-found has been loaded once, up to that tension;
+    /// a slack element has no set); without a backbone, the unstretched lengths.
+    pub fn virgin_on_backbone(&mut self) {
+        let Some(bb) = self.params.backbone.clone() else {
+            for s in &mut self.spans {
+                s.virgin.clone_from(&s.l0);
+            }
+            return;
+        };
+        for k in 0..self.spans.len() {
+            let path = self.span_path(k);
+            let law = &self.params.law;
+            let s = &mut self.spans[k];
+            for (e, w) in path.windows(2).enumerate() {
+                let l = (w[1] - w[0]).norm();
+                let t = law.tension(l / s.l0[e] - 1.0);
+                s.virgin[e] = if t > 0.0 {
+                    l / (1.0 + bb.strain_at(t))
+                } else {
+                    s.l0[e]
+                };
+            }
+        }
+    }
+
+    /// Elements whose elastic tension exceeds the backbone's at their virgin strain yield
+    /// onto it ([`BeltParams::backbone`]): the unstretched length grows to carry the
+    /// backbone's tension at the current length; the strain energy given up is booked in
+    /// [`Belt::dissipated_hysteresis_j`].
+    fn yield_to_backbone(&mut self) {
+        let Some(bb) = self.params.backbone.clone() else {
+            return;
+        };
+        let mut lost = 0.0;
+        for k in 0..self.spans.len() {
+            let path = self.span_path(k);
+            let law = &self.params.law;
+            let s = &mut self.spans[k];
+            for (e, w) in path.windows(2).enumerate() {
+                let (l, l0) = ((w[1] - w[0]).norm(), s.l0[e]);
+                let tb = bb.tension(l / s.virgin[e] - 1.0);
+                if law.tension(l / l0 - 1.0) > tb {
+                    let y = l / (1.0 + law.strain_at(tb));
+                    lost +=
+                        law.energy_per_mm(l / l0 - 1.0) * l0 - law.energy_per_mm(l / y - 1.0) * y;
+                    s.l0[e] = y;
+                }
+            }
+        }
+        self.dissipated_hysteresis_j += lost;
+    }
+
     /// Set every element's unstretched length so that it carries `tension_kn` on its
     /// current length (a belt put on taut).
     pub fn pretension(&mut self, tension_kn: f64) {
@@ -470,6 +544,7 @@ impl Belt {
                 s.l0[j] = (to - from).norm().max(1e-6) / (1.0 + e);
             }
         }
+        self.virgin_on_backbone();
     }
 
     /// One form-finding reset ([`Belt::form_tension_kn`]): every element's unstretched
@@ -511,6 +586,8 @@ impl Belt {
                         let node = j.min(o);
                         s.l0[node] += s.l0[node + 1];
                         s.l0.remove(node + 1);
+                        s.virgin[node] += s.virgin[node + 1];
+                        s.virgin.remove(node + 1);
                         s.tension.remove(node + 1);
                         s.nodes.remove(node);
                         s.velocities.remove(node);
@@ -522,6 +599,7 @@ impl Belt {
                 j = j.min(s.l0.len() - 1) - 1;
             }
         }
+        self.virgin_on_backbone();
         let pull = t * (webbing - self.webbing_mm());
         self.retractor_work_j += pull;
         // the pull reaches the nodes through the element forces the step integrates at the
@@ -780,6 +858,7 @@ impl Belt {
         dt: f64,
         time_ms: f64,
     ) -> Result<(), SimError> {
+        self.yield_to_backbone();
         let c_el = self.element_damping();
         let law = &self.params.law;
         for p in &mut self.points {
@@ -1197,7 +1276,12 @@ fn exit_between(blocked: &impl Fn(&V3) -> bool, x: &V3, dir: V3, lo: f64, hi: f6
 
 /// Physical mass (kg) of node `i` of span `s`: half of each adjacent element's webbing.
 fn node_mass(p: &BeltParams, s: &Span, i: usize) -> f64 {
-    p.mass_per_length_kg_per_mm * 0.5 * (s.l0[i] + s.l0[i + 1])
+    let material = if p.backbone.is_some() {
+        &s.virgin
+    } else {
+        &s.l0
+    };
+    p.mass_per_length_kg_per_mm * 0.5 * (material[i] + material[i + 1])
 }
 
 /// Add `d` mm of webbing to the span's last (`at_end`) or first element. The node next to
@@ -1205,6 +1289,13 @@ fn node_mass(p: &BeltParams, s: &Span, i: usize) -> f64 {
 /// came through, so the node keeps its momentum (an inelastic gain: webbing entering a span
 /// brings no kinetic energy nothing paid for); lost mass leaves with its velocity.
 fn grow_end(s: &mut Span, at_end: bool, d: f64) {
+    let e = if at_end { s.l0.len() - 1 } else { 0 };
+    let v = d * s.virgin[e] / s.l0[e];
+    grow_end_by(s, at_end, d, v);
+}
+
+/// [`grow_end`] with the virgin webbing `v` the `d` mm of unstretched webbing are.
+fn grow_end_by(s: &mut Span, at_end: bool, d: f64, v: f64) {
     let n = s.l0.len();
     let (e, node, other) = if at_end {
         (n - 1, s.nodes.len().checked_sub(1), n.checked_sub(2))
@@ -1219,6 +1310,7 @@ fn grow_end(s: &mut Span, at_end: bool, d: f64) {
         }
     }
     s.l0[e] += d;
+    s.virgin[e] += v;
 }
 
 /// A span along a polyline: equal elements of about `le` (at least one), stress-free, at rest.
@@ -1253,6 +1345,7 @@ fn mesh_polyline(poly: &[V3], le: f64) -> Span {
         velocities: vec![V3::zeros(); nodes.len()],
         contact: vec![None; nodes.len()],
         tension: vec![0.0; l0.len()],
+        virgin: l0.clone(),
         nodes,
         l0,
     }
@@ -1286,13 +1379,17 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
             let l = s.l0[i];
             s.l0[i] = l * t;
             s.l0.push(l * (1.0 - t));
+            let v = s.virgin[i];
+            s.virgin[i] = v * t;
+            s.virgin.push(v * (1.0 - t));
             s.tension.push(s.tension[i]);
         } else if s.l0[i] < MERGE_BELOW * le && !s.nodes.is_empty() {
             s.nodes.pop();
             s.velocities.pop();
             s.contact.pop();
             let l = s.l0.pop().unwrap_or(0.0);
-            grow_end(s, true, l);
+            let v = s.virgin.pop().unwrap_or(0.0);
+            grow_end_by(s, true, l, v);
             s.tension.pop();
         } else {
             break;
@@ -1312,13 +1409,17 @@ fn remesh(s: &mut Span, le: f64, a: &BeltPoint, b: &BeltPoint, clear: &impl Fn(&
             let l = s.l0[0];
             s.l0[0] = l * (1.0 - t);
             s.l0.insert(0, l * t);
+            let v = s.virgin[0];
+            s.virgin[0] = v * (1.0 - t);
+            s.virgin.insert(0, v * t);
             s.tension.insert(0, s.tension[0]);
         } else if s.l0[0] < MERGE_BELOW * le && !s.nodes.is_empty() {
             s.nodes.remove(0);
             s.velocities.remove(0);
             s.contact.remove(0);
             let l = s.l0.remove(0);
-            grow_end(s, false, l);
+            let v = s.virgin.remove(0);
+            grow_end_by(s, false, l, v);
             s.tension.remove(0);
         } else {
             break;
@@ -1449,6 +1550,7 @@ mod tests {
                 let mut s = Span {
                     velocities: vec![V3::zeros(); nodes.len()],
                     contact: vec![None; nodes.len()],
+                    virgin: l0.clone(),
                     tension: vec![0.0; l0.len()],
                     nodes,
                     l0,
