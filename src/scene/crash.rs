@@ -38,6 +38,7 @@ use super::route::{
     ROUTING_SEGMENTS, Routed, RoutedPoint, belt_shapes, cushion_top_obstacles, seatback_obstacles,
     shape_obstacle, wide_guide_walls,
 };
+use super::self_contact::add_head_leg_contacts;
 use super::settle::{Settled, seat_world};
 use crate::booster::{Bench, Booster};
 use crate::crash::G_MM_PER_MS2;
@@ -211,6 +212,9 @@ pub fn crash_scene(
     let to_booster = |p: V3| b_rot.inverse_transform_vector(&(p - b_origin));
     // every segment on its own body, neutral at the settled posture, at rest
     let occupant = add_segments(&mut world, model, &settled.poses, |id| id, ss);
+    if s.head_leg_contact {
+        add_head_leg_contacts(&mut world, model, &occupant, &settled.poses);
+    }
 
     // obstacles: every occupant shape, the chest zone on the upper torso's front
     let mut obstacles = Vec::new();

@@ -146,6 +146,9 @@ pub struct CrashSettings {
     /// resting on a seatback is not struck), under the 2-5 kN of the blows that give a
     /// HIC36 over 1000 to the 3.5 kg head (facts.md).
     pub head_strike_kn: f64,
+    /// The head can strike the occupant's own thighs, knees and shins
+    /// (`scene::self_contact`); `false` lets it pass through them as before.
+    pub head_leg_contact: bool,
     /// Filter class of the belt loads the flags read (SAE J211: belt loads CFC 60, as the
     /// metrics' peak belt forces).
     pub belt_load_cfc: f64,
@@ -194,6 +197,7 @@ impl Default for CrashSettings {
             belt_loaded_kn: 0.5,
             belt_load_cfc: 60.0,
             head_strike_kn: 1.0,
+            head_leg_contact: true,
         }
     }
 }

@@ -13,6 +13,7 @@
 //! - `belt_fit`: the routed belt's fit measures and flags;
 //! - `route_settings`: every number of routing, sourced or marked as an estimate;
 //! - `crash`: pipeline step 6, the frontal crash run and its recorded time histories;
+//! - `self_contact`: the head against the occupant's own legs in the crash;
 //! - `crash_settings`: every number of the crash, sourced or marked as an estimate.
 //!
 //! Neither domain module knows the other; this one knows both, and `sim`.
@@ -27,6 +28,7 @@ mod route;
 mod route_settings;
 mod seat_faces;
 mod seat_geometry;
+mod self_contact;
 mod settle;
 mod settle_settings;
 

@@ -8,7 +8,8 @@
 //! - `body.rs`, `body_set.rs`: rigid bodies (mass properties about the COM, unit-quaternion
 //!   orientation, dynamic / fixed / prescribed) in a set addressed by [`BodyHandle`];
 //! - `joint/`: one file per kind: [`SphericalJoint`], [`RevoluteJoint`], [`AxisLock`]
-//!   (a point held along chosen directions), [`DistanceLink`], sharing the
+//!   (a point held along chosen directions), [`DistanceLink`], [`ProximityContact`] (a
+//!   sphere against a capsule on another body, one-sided), sharing the
 //!   [`RotationalSpring`] torque law with range stops and the translational [`Penalty`];
 //! - `contact/`: [`Collider`] shapes (ellipsoid, capsule, surface nodes) pressing into
 //!   [`Face`] layers: [`NormalLaw`] (linear or foam loading curve with hysteretic
@@ -43,7 +44,7 @@ pub use curve::{Curve, CurveError};
 pub use error::SimError;
 pub use integration_parameters::IntegrationParameters;
 pub use joint::{
-    AxisLock, DistanceLink, Joint, JointEntry, JointHandle, JointSet, Penalty, RevoluteJoint,
-    RotationalSpring, SphericalJoint,
+    AxisLock, DistanceLink, Joint, JointEntry, JointHandle, JointSet, Penalty, ProximityContact,
+    RevoluteJoint, RotationalSpring, SphericalJoint,
 };
 pub use world::{BodyLoad, Energies, RunSummary, TimeStep, World};

@@ -416,7 +416,8 @@ impl World {
         }
         for e in self.joints.iter_mut() {
             let w = e.joint.wrenches(&self.bodies);
-            e.last_force_kn = w[0].force;
+            // a contact joint apart applies nothing
+            e.last_force_kn = w.first().map_or(V3::zeros(), |x| x.force);
             for x in w {
                 let b = &mut self.bodies[x.body];
                 b.apply_force_at(&x.force, &x.at);

@@ -71,7 +71,7 @@ pub struct CrashStage;
 
 impl DomainStage for CrashStage {
     const NAME: &'static str = "crash";
-    const VERSION: u32 = 17;
+    const VERSION: u32 = 18;
     const DESCRIBE: &'static str = "step 6: FMVSS 213 frontal crash of the settled occupant, booster and routed belt (embedded solver)";
     const INPUTS: &'static [&'static str] =
         &["settled", "routed", "booster", "bench", "occupant", "pulse"];

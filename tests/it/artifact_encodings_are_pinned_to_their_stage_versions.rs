@@ -99,7 +99,7 @@ const PINS: &[(&str, &str, u32, &str)] = &[
     (
         "crashed",
         "crash",
-        17,
+        18,
         "916b22657744126d6e924c9f851f4c2c2fac4680bb155ac5e3952ba58ac53a82",
     ),
     (

@@ -4,6 +4,7 @@
 mod anchor;
 mod axis_lock;
 mod distance;
+mod proximity;
 mod revolute;
 mod rotational_spring;
 mod spherical;
@@ -11,6 +12,7 @@ mod spherical;
 pub use anchor::Penalty;
 pub use axis_lock::AxisLock;
 pub use distance::DistanceLink;
+pub use proximity::ProximityContact;
 pub use revolute::RevoluteJoint;
 pub use rotational_spring::RotationalSpring;
 pub use spherical::SphericalJoint;
@@ -25,6 +27,7 @@ pub enum Joint {
     Revolute(RevoluteJoint),
     AxisLock(AxisLock),
     Distance(DistanceLink),
+    Proximity(ProximityContact),
 }
 
 /// Handle of a joint in a [`JointSet`].
@@ -86,6 +89,27 @@ pub(crate) struct Wrench {
 
 /// Forces on the two bodies of a joint.
 pub(crate) type Wrenches = [Wrench; 2];
+
+/// A force `f` (its damper's share `fd`) at world point `p` on `body`, no torque.
+fn point_wrench(body: BodyHandle, f: V3, fd: V3, p: V3) -> Wrench {
+    Wrench {
+        body,
+        force: f,
+        at: p,
+        torque: V3::zeros(),
+        damping_force: fd,
+        damping_torque: V3::zeros(),
+    }
+}
+
+/// A proximity contact's overlap at the bodies' current poses.
+fn proximity_overlap(bodies: &BodySet, c: &ProximityContact) -> proximity::Overlap {
+    c.overlap(
+        bodies[c.body1].world_point(&c.centre_mm),
+        bodies[c.body2].world_point(&c.p0_mm),
+        bodies[c.body2].world_point(&c.p1_mm),
+    )
+}
 
 /// Joint angle (rotation vector, parent joint-frame axes) and rate of two bodies.
 fn joint_angle(bodies: &BodySet, b1: BodyHandle, b2: BodyHandle, f1: &Q, f2: &Q) -> (Q, V3, V3) {
@@ -206,6 +230,7 @@ impl Joint {
                 let x = (p2 - p1).norm() - l.rest_length_mm;
                 0.5 * l.stiffness_kn_per_mm * x * x
             }
+            Joint::Proximity(c) => c.energy_at(proximity_overlap(bodies, c).depth),
         }
     }
 
@@ -262,15 +287,27 @@ impl Joint {
                 .dot(&e);
                 let fd = e * (l.damping_kn_ms_per_mm * rate);
                 let f = e * (l.stiffness_kn_per_mm * (len - l.rest_length_mm)) + fd;
-                let at = |body, f: V3, fd: V3, p| Wrench {
-                    body,
-                    force: f,
-                    at: p,
-                    torque: V3::zeros(),
-                    damping_force: fd,
-                    damping_torque: V3::zeros(),
-                };
-                vec![at(l.body1, f, fd, p1), at(l.body2, -f, -fd, p2)]
+                vec![
+                    point_wrench(l.body1, f, fd, p1),
+                    point_wrench(l.body2, -f, -fd, p2),
+                ]
+            }
+            Joint::Proximity(c) => {
+                let o = proximity_overlap(bodies, c);
+                if o.depth <= 0.0 {
+                    return Vec::new();
+                }
+                let (b1, b2) = (&bodies[c.body1], &bodies[c.body2]);
+                // closing speed: the capsule's surface point toward the sphere's
+                let rate = (b2.point_velocity(&o.on_capsule) - b1.point_velocity(&o.on_sphere))
+                    .dot(&o.normal);
+                let elastic = c.stiffness_kn_per_mm2 * o.depth * o.depth;
+                let total = (elastic + c.damping_kn_ms_per_mm * rate).max(0.0);
+                let (f, fd) = (o.normal * total, o.normal * (total - elastic));
+                vec![
+                    point_wrench(c.body1, f, fd, o.on_sphere),
+                    point_wrench(c.body2, -f, -fd, o.on_capsule),
+                ]
             }
         }
     }
@@ -283,6 +320,7 @@ impl Joint {
             Joint::Revolute(j) => (j.anchor1_mm, Some(j.anchor2_mm)),
             Joint::AxisLock(l) => (l.point_mm, None),
             Joint::Distance(l) => (l.point1_mm, Some(l.point2_mm)),
+            Joint::Proximity(c) => (c.centre_mm, Some((c.p0_mm + c.p1_mm) / 2.0)),
         }
     }
 
@@ -321,6 +359,14 @@ impl Joint {
                 0.0,
                 l.body1,
                 Some(l.body2),
+            ),
+            Joint::Proximity(c) => (
+                c.max_tangent_kn_per_mm(),
+                c.damping_kn_ms_per_mm,
+                0.0,
+                0.0,
+                c.body1,
+                Some(c.body2),
             ),
         }
     }
