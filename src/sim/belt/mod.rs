@@ -503,33 +503,6 @@ impl Belt {
         }
     }
 
-    /// Elements whose elastic tension exceeds the backbone's at their virgin strain yield
-    /// onto it ([`BeltParams::backbone`]): the unstretched length grows to carry the
-    /// backbone's tension at the current length; the strain energy given up is booked in
-    /// [`Belt::dissipated_hysteresis_j`].
-    fn yield_to_backbone(&mut self) {
-        let Some(bb) = self.params.backbone.clone() else {
-            return;
-        };
-        let mut lost = 0.0;
-        for k in 0..self.spans.len() {
-            let path = self.span_path(k);
-            let law = &self.params.law;
-            let s = &mut self.spans[k];
-            for (e, w) in path.windows(2).enumerate() {
-                let (l, l0) = ((w[1] - w[0]).norm(), s.l0[e]);
-                let tb = bb.tension(l / s.virgin[e] - 1.0);
-                if law.tension(l / l0 - 1.0) > tb {
-                    let y = l / (1.0 + law.strain_at(tb));
-                    lost +=
-                        law.energy_per_mm(l / l0 - 1.0) * l0 - law.energy_per_mm(l / y - 1.0) * y;
-                    s.l0[e] = y;
-                }
-            }
-        }
-        self.dissipated_hysteresis_j += lost;
-    }
-
     /// Set every element's unstretched length so that it carries `tension_kn` on its
     /// current length (a belt put on taut).
     pub fn pretension(&mut self, tension_kn: f64) {
@@ -858,9 +831,10 @@ impl Belt {
         dt: f64,
         time_ms: f64,
     ) -> Result<(), SimError> {
-        self.yield_to_backbone();
         let c_el = self.element_damping();
         let law = &self.params.law;
+        let backbone = self.params.backbone.as_ref();
+        let mut lost = 0.0;
         for p in &mut self.points {
             p.force_kn = V3::zeros();
         }
@@ -936,10 +910,25 @@ impl Belt {
             let (damp_first, damp_last) = (!flows(pa), !flows(pb));
             let (mut fa, mut fb) = (V3::zeros(), V3::zeros());
             let (mut da, mut db) = (V3::zeros(), V3::zeros());
+            let mut yields = Vec::new();
             for e in 0..s.l0.len() {
                 let d = pos(e + 1) - pos(e);
                 let l = d.norm();
-                let strain = l / s.l0[e] - 1.0;
+                let mut strain = l / s.l0[e] - 1.0;
+                // hysteresis: an element above the backbone yields onto it first
+                // ([`BeltParams::backbone`]): its unstretched length grows to carry the
+                // backbone's tension here, the strain energy given up is dissipated
+                if let Some(bb) = backbone
+                    && strain > 0.0
+                {
+                    let tb = bb.tension(l / s.virgin[e] - 1.0);
+                    if law.tension(strain) > tb {
+                        let (l0, y) = (s.l0[e], l / (1.0 + law.strain_at(tb)));
+                        lost += law.energy_per_mm(strain) * l0 - law.energy_per_mm(l / y - 1.0) * y;
+                        yields.push((e, y));
+                        strain = l / y - 1.0;
+                    }
+                }
                 let mut t = 0.0;
                 if strain > 0.0 && l > 1e-12 {
                     let u = d / l;
@@ -969,6 +958,9 @@ impl Belt {
                     }
                 }
                 tension.push(t);
+            }
+            for (e, y) in yields {
+                self.spans[k].l0[e] = y;
             }
             self.spans[k].tension = tension;
             self.points[k].force_kn += fa;
@@ -1060,6 +1052,7 @@ impl Belt {
             bodies[pt.body].record_dissipative_at(d, &pt.position_mm);
         }
         self.external_force_kn = external;
+        self.dissipated_hysteresis_j += lost;
         for s in &self.spans {
             if s.nodes
                 .iter()
