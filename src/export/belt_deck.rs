@@ -98,7 +98,8 @@ impl From<&CrashSettings> for Webbing {
 
 /// Strain of the first non-zero point of a hysteretic webbing's loading curve: LS-DYNA
 /// takes that point's load as the yield below which the webbing unloads along its loading
-/// curve, so it sits low (0.1 %: 0.14 kN at the default EA) and hysteresis acts from there.
+/// curve, so it sits low and hysteresis acts from there. estimate: 0.1 % (0.14 kN at the
+/// default EA), far under the kilonewtons a crash loads the belt to.
 pub const YIELD_STRAIN: f64 = 0.001;
 
 /// Engineering strain up to which the webbing load curve is written: 20 %, beyond any strain

@@ -213,7 +213,7 @@ pub fn crash_scene(
     // every segment on its own body, neutral at the settled posture, at rest
     let occupant = add_segments(&mut world, model, &settled.poses, |id| id, ss);
     if s.head_leg_contact {
-        add_head_leg_contacts(&mut world, model, &occupant, &settled.poses);
+        add_head_leg_contacts(&mut world, model, &occupant);
     }
 
     // obstacles: every occupant shape, the chest zone on the upper torso's front
@@ -345,7 +345,7 @@ pub fn crash_scene(
     // paper Fig. A15: the excess webbing is left in the retractor; every span is trimmed to
     // its routed path at the retractor's pretension (a routed span may still hold slack
     // its sliprings' friction kept from the retractor)
-    let strain0 = (routed.pretension_kn / belt.params.law.max_ea_kn()).max(0.0);
+    let strain0 = belt.params.law.strain_at(routed.pretension_kn);
     for sp in &mut belt.spans {
         for l in &mut sp.l0 {
             *l /= 1.0 + strain0;

@@ -5,7 +5,7 @@
 //!
 //! | what | value |
 //! |---|---|
-//! | sphere | the head's first shape (its ellipsoid) as a sphere of its mean semi-axis (estimate: the crown and the face are within 12 mm of it), on the head's body |
+//! | sphere | the head's first shape (its ellipsoid) as a sphere of its mean semi-axis, 84 mm (estimate: every semi-axis is within 14 mm of it), on the head's body |
 //! | capsules | every capsule of the thighs and lower legs (leg and foot), on their bodies |
 //! | law | `F = pi R d^2 / C`: the Winkler cap of that sphere pressed `d` into the limb's soft tissue in series with the head's (`C = h / E` of `contact.thigh` or `contact.lower_leg` plus `contact.head`) |
 //! | damping | the limb tissue's damping ratio of critical, on the head and limb masses, at the tangent stiffness of an overlap of the limb layer's thickness |
@@ -13,10 +13,8 @@
 //!
 //! Frictionless; the chest against the thighs and the arms are left out.
 
-use crate::geom::ShapeKind;
-use crate::geom::na::{V3, quat, v3};
-use crate::occupant::{OccupantModel, Pose, SegmentId};
-use crate::sim::{Joint, ProximityContact, World};
+use crate::occupant::{OccupantModel, SegmentId};
+use crate::sim::{ColliderShape, Joint, ProximityContact, World};
 
 use super::occupant_bodies::OccupantBodies;
 
@@ -28,73 +26,69 @@ const LEGS: [SegmentId; 4] = [
     SegmentId::LowerLegR,
 ];
 
-/// Add the head-against-legs contacts; returns how many pairs were left out because they
-/// overlap at `poses`.
-pub(super) fn add_head_leg_contacts(
-    world: &mut World,
-    model: &OccupantModel,
-    ob: &OccupantBodies,
-    poses: &[Pose],
-) -> usize {
+/// Add the head-against-legs contacts between the occupant's bodies where they stand now
+/// (the settled posture), from the colliders the occupant's shapes already are.
+pub(super) fn add_head_leg_contacts(world: &mut World, model: &OccupantModel, ob: &OccupantBodies) {
+    let colliders = |id: SegmentId| {
+        let first = ob.first_collider[id.index()];
+        first..first + model.segments[id.index()].shapes.len()
+    };
     let head = SegmentId::Head.index();
-    let Some(shape) = model.segments[head].shapes.first() else {
-        return 0;
+    let Some(c) = world.colliders.get(colliders(SegmentId::Head).start) else {
+        return;
     };
-    let ShapeKind::Ellipsoid { semi_axes_mm } = shape.kind else {
-        return 0;
+    let ColliderShape::Ellipsoid {
+        centre_mm,
+        semi_axes_mm,
+        ..
+    } = c.shape
+    else {
+        return;
     };
-    let radius = semi_axes_mm.iter().sum::<f64>() / 3.0;
-    let (hb, hr, ht) = ob.segment_body[head];
-    let centre = hr.transform_vector(&v3(shape.centre_mm)) + ht;
+    let (hb, radius) = (c.body, semi_axes_mm.sum() / 3.0);
     let head_c = model.contact[head].thickness_mm / model.contact[head].modulus_gpa;
-    let place = |i: usize, p: V3| {
-        let pose = &poses[i];
-        quat(pose.orientation_wxyz).transform_vector(&p) + v3(pose.position_mm)
-    };
-    let head_world = place(head, v3(shape.centre_mm));
+    let head_world = world.bodies[hb].world_point(&centre_mm);
     let head_kg = model.segments[head].mass_kg;
-    let mut skipped = 0;
+    let mut contacts = Vec::new();
     for id in LEGS {
         let i = id.index();
         let tissue = model.contact[i];
         let compliance = tissue.thickness_mm / tissue.modulus_gpa + head_c;
         let c = std::f64::consts::PI * radius / compliance;
-        let (lb, lr, lt) = ob.segment_body[i];
         let m = head_kg * model.segments[i].mass_kg / (head_kg + model.segments[i].mass_kg);
         let k_ref = 2.0 * c * tissue.thickness_mm;
         let damping = 2.0 * tissue.damping_ratio * (k_ref * m).sqrt();
-        for (k, s) in model.segments[i].shapes.iter().enumerate() {
-            let ShapeKind::Capsule {
-                half_length_mm,
+        for (k, ci) in colliders(id).enumerate() {
+            let leg = &world.colliders[ci];
+            let ColliderShape::Capsule {
+                p0_mm,
+                p1_mm,
                 radius_mm,
-            } = s.kind
+            } = leg.shape
             else {
                 continue;
             };
-            let axis = quat(s.orientation_wxyz).transform_vector(&V3::z()) * half_length_mm;
-            let (a, b) = (v3(s.centre_mm) - axis, v3(s.centre_mm) + axis);
             let contact = ProximityContact {
                 body1: hb,
-                centre_mm: centre,
+                centre_mm,
                 sphere_radius_mm: radius,
-                body2: lb,
-                p0_mm: lr.transform_vector(&a) + lt,
-                p1_mm: lr.transform_vector(&b) + lt,
+                body2: leg.body,
+                p0_mm,
+                p1_mm,
                 capsule_radius_mm: radius_mm,
                 stiffness_kn_per_mm2: c,
                 damping_kn_ms_per_mm: damping,
                 max_overlap_mm: tissue.thickness_mm + model.contact[head].thickness_mm,
             };
-            let start = contact.overlap_depth(head_world, place(i, a), place(i, b));
-            if start > 0.0 {
-                skipped += 1;
-                continue;
+            let b = &world.bodies[leg.body];
+            let start =
+                contact.overlap_depth(head_world, b.world_point(&p0_mm), b.world_point(&p1_mm));
+            if start <= 0.0 {
+                contacts.push((format!("head-{id:?}-{k}").to_lowercase(), contact));
             }
-            world.add_joint(
-                format!("head-{id:?}-{k}").to_lowercase(),
-                Joint::Proximity(contact),
-            );
         }
     }
-    skipped
+    for (name, contact) in contacts {
+        world.add_joint(name, Joint::Proximity(contact));
+    }
 }

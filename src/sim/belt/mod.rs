@@ -427,6 +427,7 @@ impl Belt {
                 s.l0[e] = (w[1] - w[0]).norm().max(1e-6);
             }
         }
+        self.virgin_on_backbone();
     }
 
     /// Energy (J) stored in the contact penalties at the bodies' current poses: a belt
@@ -504,8 +505,14 @@ impl Belt {
     }
 
     /// Set every element's unstretched length so that it carries `tension_kn` on its
-    /// current length (a belt put on taut).
+    /// current length (a belt put on taut), its virgin length on the backbone there.
     pub fn pretension(&mut self, tension_kn: f64) {
+        self.pretension_l0(tension_kn);
+        self.virgin_on_backbone();
+    }
+
+    /// [`Belt::pretension`]'s unstretched lengths alone.
+    fn pretension_l0(&mut self, tension_kn: f64) {
         let e = self.params.law.strain_at(tension_kn);
         for k in 0..self.spans.len() {
             let (a, b) = (self.points[k].position_mm, self.points[k + 1].position_mm);
@@ -517,7 +524,6 @@ impl Belt {
                 s.l0[j] = (to - from).norm().max(1e-6) / (1.0 + e);
             }
         }
-        self.virgin_on_backbone();
     }
 
     /// One form-finding reset ([`Belt::form_tension_kn`]): every element's unstretched
@@ -540,7 +546,7 @@ impl Belt {
             .filter(|(_, s)| s.nodes.len() <= 1)
             .map(|(k, s)| (k, s.l0.clone()))
             .collect();
-        self.pretension(t);
+        self.pretension_l0(t);
         for (k, old) in short {
             for (l0, was) in self.spans[k].l0.iter_mut().zip(old) {
                 *l0 = l0.max(floor.min(was));
@@ -1105,10 +1111,12 @@ impl Belt {
         for k in 0..self.spans.len() {
             let poly = self.span_path(k);
             let total = self.spans[k].webbing_mm();
+            let virgin: f64 = self.spans[k].virgin.iter().sum();
             let mut s = mesh_polyline(&poly, le);
             let len: f64 = s.l0.iter().sum();
-            for l in &mut s.l0 {
+            for (l, v) in s.l0.iter_mut().zip(&mut s.virgin) {
                 *l *= total / len;
+                *v *= virgin / len;
             }
             self.spans[k] = s;
             self.forces[k] = vec![V3::zeros(); self.spans[k].nodes.len()];
